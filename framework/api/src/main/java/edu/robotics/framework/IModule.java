@@ -1,0 +1,41 @@
+package edu.robotics.framework;
+
+/**
+ * Every part of a running system is an {@code IModule}; what it may do is fixed by its sub-type
+ * ({@link ICollaborationSpace}, {@link ISensor}, {@link IAdviser}, {@link IArbiter},
+ * {@link ITaskExecutor}).
+ *
+ * <p>The runtime calls the lifecycle methods in order, on the module's own framework thread, never
+ * two at once: {@link #declareParameters}, {@link #configure}, {@link #activate}, then
+ * {@link #deactivate} and {@link #close} at shutdown. A module therefore needs no locks for state
+ * that only its callbacks touch. Constructors must be cheap and side-effect free: {@code --check}
+ * instantiates modules to read their parameter declarations without configuring them.
+ */
+public interface IModule {
+
+    /**
+     * Declares every configuration parameter this module reads. Called before {@link #configure},
+     * also by {@code --check}; unknown or invalid values in the configuration file are reported
+     * against these declarations.
+     */
+    default void declareParameters(ParameterDeclarations parameters) {
+    }
+
+    /**
+     * Validates parameters and opens resources (devices, files). Throw to refuse: start-up stops
+     * before anything is activated and the message is reported with the module's name.
+     */
+    void configure(ModuleContext context) throws Exception;
+
+    /** Starts work: after this the runtime drives the module. Motors may be enabled from here on. */
+    default void activate() throws Exception {
+    }
+
+    /** Stops work: actuators this module commands must be stopped when this returns. */
+    default void deactivate() throws Exception {
+    }
+
+    /** Releases every resource opened in {@link #configure}. Called once, also after failures. */
+    default void close() throws Exception {
+    }
+}

@@ -1,0 +1,35 @@
+package edu.robotics.framework;
+
+import java.util.List;
+
+/**
+ * Where a module declares its parameters. A key without a dot is the module's own
+ * ({@code lambda_deg} becomes {@code ObjectSensor.lambda_deg}); a key with a dot is used as given,
+ * for device parameters that several modules share ({@code p3at.port}). Declaring the same full
+ * key twice is allowed only with the same type.
+ */
+public interface ParameterDeclarations {
+
+    /** A text parameter with a default ({@code null}: optional, no default). */
+    ParameterDeclarations string(String key, String defaultValue, String description);
+
+    /** A text parameter the configuration must give. */
+    ParameterDeclarations requiredString(String key, String description);
+
+    ParameterDeclarations integer(String key, long defaultValue, long min, long max, String description);
+
+    /** An integer without default: absent unless configured. */
+    ParameterDeclarations optionalInteger(String key, long min, long max, String description);
+
+    ParameterDeclarations real(String key, double defaultValue, double min, double max, String description);
+
+    /** A number that must be strictly greater than {@code min}. */
+    ParameterDeclarations realAbove(String key, double defaultValue, double min, double max, String description);
+
+    /** A number without default: absent unless configured. */
+    ParameterDeclarations optionalReal(String key, double min, double max, String description);
+
+    ParameterDeclarations bool(String key, boolean defaultValue, String description);
+
+    ParameterDeclarations choice(String key, String defaultValue, List<String> choices, String description);
+}

@@ -1,0 +1,34 @@
+package edu.robotics.framework;
+
+import java.util.Optional;
+import java.util.OptionalDouble;
+import java.util.OptionalLong;
+
+/**
+ * A module's validated parameter values (configuration file value, else the declared default).
+ * Keys follow {@link ParameterDeclarations}: without a dot they are the module's own. Asking for an
+ * undeclared key, or with the wrong type, is a programming error and throws
+ * {@link IllegalArgumentException}.
+ */
+public interface Parameters {
+
+    String string(String key);
+
+    Optional<String> optionalString(String key);
+
+    long integer(String key);
+
+    OptionalLong optionalInteger(String key);
+
+    double real(String key);
+
+    OptionalDouble optionalReal(String key);
+
+    boolean bool(String key);
+
+    /** Whether the configuration file set this key explicitly (rather than leaving the default). */
+    boolean isSet(String key);
+
+    /** Where the value came from, for error messages: {@code "robot.conf:12"} or {@code "default"}. */
+    String origin(String key);
+}

@@ -1,0 +1,69 @@
+package edu.robotics.framework.task;
+
+/** Runs its tasks at the same time; finished when all of them are. */
+public final class ParallelTask extends CompositeTask {
+    private final boolean[] running;
+
+    public ParallelTask(Task... tasks) {
+        super(tasks);
+        running = new boolean[children.size()];
+    }
+
+    @Override
+    public void start(TaskContext context) throws Exception {
+        for (int i = 0; i < children.size(); i++) {
+            running[i] = true;
+            children.get(i).start(context);
+        }
+    }
+
+    @Override
+    public void step(TaskContext context) throws Exception {
+        for (int i = 0; i < children.size(); i++) {
+            if (!running[i]) {
+                continue;
+            }
+            Task t = children.get(i);
+            t.step(context);
+            if (t.finished(context)) {
+                running[i] = false;
+                t.end(context, false);
+            }
+        }
+    }
+
+    @Override
+    public boolean finished(TaskContext context) {
+        for (boolean r : running) {
+            if (r) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    @Override
+    public void end(TaskContext context, boolean interrupted) throws Exception {
+        Exception first = null;
+        for (int i = 0; i < children.size(); i++) {
+            if (running[i]) {
+                running[i] = false;
+                try {
+                    children.get(i).end(context, true);
+                } catch (Exception e) {
+                    if (first == null) {
+                        first = e;
+                    }
+                }
+            }
+        }
+        if (first != null) {
+            throw first;
+        }
+    }
+
+    @Override
+    public String name() {
+        return "parallel(" + childNames(", ") + ")";
+    }
+}

@@ -1,0 +1,72 @@
+package edu.robotics.framework.task;
+
+/**
+ * Runs its tasks at the same time; finished as soon as any one of them is, and the others are
+ * interrupted. {@code task.withTimeout(d)} is a race of the task with a {@link WaitTask}.
+ */
+public final class RaceTask extends CompositeTask {
+    private final boolean[] running;
+    private int winner = -1;
+
+    public RaceTask(Task... tasks) {
+        super(tasks);
+        running = new boolean[children.size()];
+    }
+
+    @Override
+    public void start(TaskContext context) throws Exception {
+        winner = -1;
+        for (int i = 0; i < children.size(); i++) {
+            running[i] = true;
+            children.get(i).start(context);
+        }
+    }
+
+    @Override
+    public void step(TaskContext context) throws Exception {
+        for (int i = 0; i < children.size() && winner < 0; i++) {
+            Task t = children.get(i);
+            t.step(context);
+            if (t.finished(context)) {
+                winner = i;
+                running[i] = false;
+                t.end(context, false);
+            }
+        }
+    }
+
+    @Override
+    public boolean finished(TaskContext context) {
+        return winner >= 0;
+    }
+
+    @Override
+    public void end(TaskContext context, boolean interrupted) throws Exception {
+        Exception first = null;
+        for (int i = 0; i < children.size(); i++) {
+            if (running[i]) {
+                running[i] = false;
+                try {
+                    children.get(i).end(context, true);
+                } catch (Exception e) {
+                    if (first == null) {
+                        first = e;
+                    }
+                }
+            }
+        }
+        if (first != null) {
+            throw first;
+        }
+    }
+
+    /** Index of the child that finished first, or -1. */
+    public int winnerIndex() {
+        return winner;
+    }
+
+    @Override
+    public String name() {
+        return "race(" + childNames(", ") + ")";
+    }
+}

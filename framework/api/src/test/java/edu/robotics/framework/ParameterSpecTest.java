@@ -1,0 +1,64 @@
+package edu.robotics.framework;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class ParameterSpecTest {
+
+    private static ParameterSpec real(double min, double max, boolean exclusive) {
+        return new ParameterSpec("ObjectSensor.lambda_deg", ParameterType.REAL, "10", false, min, max, exclusive,
+                List.of(), "worst incidence angle, degrees");
+    }
+
+    @Test
+    void acceptsValuesInsideTheRange() {
+        assertThat(real(0.5, 89, true).validate(" 10 ")).isNull();
+        assertThat(real(0.5, 89, true).validate("89")).isNull();
+    }
+
+    @Test
+    void exclusiveMinimumRejectsTheBoundItself() {
+        assertThat(real(0.5, 89, true).validate("0.5"))
+                .contains("out of range").contains("(0.5, 89]").contains("degrees");
+        assertThat(real(0.5, 89, false).validate("0.5")).isNull();
+    }
+
+    @Test
+    void rejectsTextAndNonFiniteNumbers() {
+        assertThat(real(0, 10, false).validate("ten")).contains("not a number");
+        assertThat(real(0, 10, false).validate("NaN")).contains("not a finite number");
+    }
+
+    @Test
+    void integersMustBeWholeAndInRange() {
+        ParameterSpec baud = new ParameterSpec("lms200.baud", ParameterType.INTEGER, "38400", false, 9600, 500000,
+                false, List.of(), "serial baud rate");
+        assertThat(baud.validate("38400")).isNull();
+        assertThat(baud.validate("38400.5")).contains("not an integer");
+        assertThat(baud.validate("1200")).contains("out of range").contains("[9600, 500000]");
+    }
+
+    @Test
+    void choicesListTheAllowedWords() {
+        ParameterSpec v = new ParameterSpec("lms200.variant", ParameterType.CHOICE, "180/0.5", false, 0, 0, false,
+                List.of("180/1", "180/0.5", "100/1"), "");
+        assertThat(v.validate("180/0.5")).isNull();
+        assertThat(v.validate("90/1")).contains("180/1, 180/0.5, 100/1");
+    }
+
+    @Test
+    void booleansAreTrueOrFalse() {
+        ParameterSpec b = new ParameterSpec("x.flag", ParameterType.BOOLEAN, "false", false, 0, 0, false, List.of(), "");
+        assertThat(b.validate("TRUE")).isNull();
+        assertThat(b.validate("yes")).contains("true or false");
+    }
+
+    @Test
+    void aRequiredParameterCannotHaveADefault() {
+        assertThatThrownBy(() -> new ParameterSpec("x.y", ParameterType.STRING, "a", true, 0, 0, false, List.of(), ""))
+                .isInstanceOf(IllegalArgumentException.class);
+    }
+}
