@@ -1,0 +1,113 @@
+package edu.robotics.io;
+
+import com.fazecast.jSerialComm.SerialPort;
+import com.fazecast.jSerialComm.SerialPortInvalidPortException;
+import java.io.IOException;
+import java.time.Duration;
+
+/**
+ * A {@link ByteLink} over a serial port through jSerialComm, 8N1, no flow control. Works with USB
+ * adapters, on-board UARTs, Linux pseudo-terminals and symlinks to them. jSerialComm reports a
+ * vanished device as a read of -1 while {@code isOpen()} stays true; that becomes
+ * {@link LinkLostException}.
+ */
+public final class SerialLink implements ByteLink {
+    private final SerialPort port;
+    private final String path;
+    private volatile int baud;
+    private volatile boolean closed;
+    private int currentTimeoutMs = -1;
+
+    private SerialLink(SerialPort port, String path, int baud) {
+        this.port = port;
+        this.path = path;
+        this.baud = baud;
+    }
+
+    /** Opens a serial device at a baud rate. */
+    public static SerialLink open(String path, int baud) throws IOException {
+        SerialPort p;
+        try {
+            p = SerialPort.getCommPort(path);
+        } catch (SerialPortInvalidPortException e) {
+            throw new IOException("no serial device " + path + ": " + e.getMessage(), e);
+        }
+        p.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
+        p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
+        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING, 100, 0);
+        // openPort(0): no safety sleep; we pace ourselves and the device handshake follows anyway
+        if (!p.openPort(0)) {
+            throw new IOException("cannot open serial device " + path + " (error " + p.getLastErrorCode()
+                    + "; missing, busy or no permission: add yourself to the 'dialout' group)");
+        }
+        return new SerialLink(p, path, baud);
+    }
+
+    @Override
+    public int read(byte[] buffer, int offset, int len, Duration timeout) throws IOException {
+        if (closed) {
+            throw new LinkLostException(description() + " is closed");
+        }
+        int ms = (int) Math.max(1, timeout.toMillis());
+        if (ms != currentTimeoutMs) {
+            port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING, ms, 0);
+            currentTimeoutMs = ms;
+        }
+        int n = port.readBytes(buffer, len, offset);
+        if (n < 0) {
+            throw new LinkLostException(description() + ": device gone (read returned " + n + ")");
+        }
+        return n;
+    }
+
+    @Override
+    public void write(byte[] data, int offset, int len) throws IOException {
+        if (closed) {
+            throw new LinkLostException(description() + " is closed");
+        }
+        int done = 0;
+        while (done < len) {
+            int n = port.writeBytes(data, len - done, offset + done);
+            if (n < 0) {
+                throw new LinkLostException(description() + ": write failed, device gone");
+            }
+            done += n;
+        }
+    }
+
+    @Override
+    public boolean hasBaudRate() {
+        return true;
+    }
+
+    @Override
+    public void setBaudRate(int newBaud) throws IOException {
+        if (!port.setBaudRate(newBaud)) {
+            throw new IOException(path + ": the serial adapter refused " + newBaud + " Bd");
+        }
+        baud = newBaud;
+    }
+
+    @Override
+    public int baudRate() {
+        return baud;
+    }
+
+    @Override
+    public void discardInput() {
+        port.flushIOBuffers();
+    }
+
+    @Override
+    public String description() {
+        return path + " @" + baud;
+    }
+
+    @Override
+    public void close() {
+        if (!closed) {
+            closed = true;
+            port.closePort();
+        }
+    }
+}
