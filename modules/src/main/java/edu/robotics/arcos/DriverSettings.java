@@ -55,6 +55,21 @@ public record DriverSettings(DriveLimits limits, Duration keepAlive, Duration co
                 deceleration, rotAcceleration, rotDeceleration, which);
     }
 
+    public DriverSettings withSipTimeout(Duration d) {
+        return new DriverSettings(limits, keepAlive, commandTimeout, d, sonar, bumperSegments, acceleration,
+                deceleration, rotAcceleration, rotDeceleration, bumpStall);
+    }
+
+    public DriverSettings withSonar(boolean on) {
+        return new DriverSettings(limits, keepAlive, commandTimeout, sipTimeout, on, bumperSegments, acceleration,
+                deceleration, rotAcceleration, rotDeceleration, bumpStall);
+    }
+
+    public DriverSettings withBumperSegments(int n) {
+        return new DriverSettings(limits, keepAlive, commandTimeout, sipTimeout, sonar, n, acceleration,
+                deceleration, rotAcceleration, rotDeceleration, bumpStall);
+    }
+
     /** The session settings for a link, with this driver's SIP timeout and sonar choice. */
     public SessionSettings sessionSettings(boolean serial, int baud) {
         SessionSettings s = serial ? SessionSettings.serial(baud) : SessionSettings.tcp();
