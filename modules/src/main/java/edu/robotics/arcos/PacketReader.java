@@ -35,6 +35,9 @@ public final class PacketReader {
     private long badChecksums;
     private long junkBytes;
     private long timeouts;
+    // stream offset of buf[start]: how many bytes were fed before it
+    private long startOffset;
+    private long packetOffset = -1;
 
     /** A reader without an inter-byte timeout (for captures, where time means nothing). */
     public PacketReader(PacketHandler handler) {
@@ -83,12 +86,14 @@ public final class PacketReader {
     /** Counts whatever is still buffered as junk (end of a capture: a truncated last packet). */
     public void finish() {
         junkBytes += end - start;
+        startOffset += end - start;
         start = 0;
         end = 0;
     }
 
     /** Forgets buffered bytes without counting them (a new connection starts). */
     public void reset() {
+        startOffset += end - start;
         start = 0;
         end = 0;
     }
@@ -111,6 +116,7 @@ public final class PacketReader {
     private void skip(int n) {
         junkBytes += n;
         start += n;
+        startOffset += n;
     }
 
     private void scan() {
@@ -143,7 +149,9 @@ public final class PacketReader {
             if (ArcosFrame.checksum(buf, start + 3, count - 2) == expected) {
                 packets++;
                 int at = start;
+                packetOffset = startOffset;
                 start += total;
+                startOffset += total;
                 handler.onPacket(buf, at, total);
             } else {
                 badChecksums++;
@@ -155,6 +163,14 @@ public final class PacketReader {
             start = 0;
             end = 0;
         }
+    }
+
+    /**
+     * Stream offset of the packet being delivered (bytes fed before its first header byte), valid
+     * inside {@link PacketHandler#onPacket}; -1 before the first packet.
+     */
+    public long packetOffset() {
+        return packetOffset;
     }
 
     /** Intact packets delivered. */

@@ -1,0 +1,52 @@
+package edu.robotics.arcos;
+
+import edu.robotics.framework.DeviceContext;
+import java.io.IOException;
+
+/** Public access to a fake robot on a loopback port plus a device context aimed at it, for tests outside this package. */
+public final class FakeRobotServers {
+    private FakeRobotServers() {
+    }
+
+    /** Starts a fake P3AT (subclass {@code p3at}) on a free loopback port. */
+    public static Handle start() {
+        try {
+            return new Handle(new FakeRobotServer(new FakeP3at()));
+        } catch (IOException e) {
+            throw new IllegalStateException("cannot start the fake robot: " + e.getMessage(), e);
+        }
+    }
+
+    /** A running fake robot. */
+    public static final class Handle implements AutoCloseable {
+        private final FakeRobotServer server;
+        private final TestDeviceContext context = new TestDeviceContext();
+
+        private Handle(FakeRobotServer server) {
+            this.server = server;
+            context.parameters.set("p3at.port", server.endpoint());
+        }
+
+        /** One device context (real threads, system clock) whose {@code p3at.port} points at the robot. */
+        public DeviceContext deviceContext() {
+            return context;
+        }
+
+        /** TCP connections the robot accepted so far. */
+        public int connections() {
+            return server.connections.get();
+        }
+
+        /** Sets the STALL/BUMPERS word the robot reports. */
+        public void setBumpers(int stallAndBumpersWord) {
+            synchronized (server.robot) {
+                server.robot.stallAndBumpers = stallAndBumpersWord;
+            }
+        }
+
+        @Override
+        public void close() throws Exception {
+            server.close();
+        }
+    }
+}
