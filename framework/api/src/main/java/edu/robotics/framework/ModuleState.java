@@ -19,8 +19,8 @@ public enum ModuleState {
     /** {@link IModule#close} ran: every resource released; the module will not run again. */
     CLOSED,
     /**
-     * The module gave up: configure or activate threw, it exhausted its restarts, or a callback
-     * blocked past the runtime's bound. It receives no more callbacks; the rest of the system runs on.
+     * The module gave up: configure or activate threw, or it exhausted its restarts. It receives no
+     * more callbacks; the rest of the system runs on.
      */
     FAILED
 }

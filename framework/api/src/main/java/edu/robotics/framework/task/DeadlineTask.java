@@ -38,9 +38,6 @@ public final class DeadlineTask extends CompositeTask {
             if (t.finished(context)) {
                 running[i] = false;
                 t.end(context, false);
-                if (i == 0) {
-                    return;
-                }
             }
         }
     }

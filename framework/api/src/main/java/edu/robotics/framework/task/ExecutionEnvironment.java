@@ -9,6 +9,9 @@ public interface ExecutionEnvironment {
     /** A context for a committed task: posts as its adviser, actuators of its requirements only. */
     TaskContext contextFor(ActiveTask task);
 
+    /** Clock time of the current control cycle. */
+    long nowNanos();
+
     /** Reports a state change of a committed task ({@code RUNNING} and every final state). */
     void stateChanged(ActiveTask task, TaskState state, String detail);
 }

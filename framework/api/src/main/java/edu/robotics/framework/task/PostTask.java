@@ -16,14 +16,18 @@ public final class PostTask<T> implements Task {
 
     /** Posts a fixed value. */
     public PostTask(Key<T> key, T value) {
-        this(key, ctx -> value);
+        this(key, ctx -> value, true);
         Objects.requireNonNull(value, "value");
     }
 
-    /** Posts a value computed when the task starts. */
-    public PostTask(Key<T> key, Function<TaskContext, T> value) {
+    private PostTask(Key<T> key, Function<TaskContext, T> value, boolean unused) {
         this.key = Objects.requireNonNull(key, "key");
         this.value = Objects.requireNonNull(value, "value");
+    }
+
+    /** Posts a value computed when the task starts (for example a landmark at the robot's pose). */
+    public static <T> PostTask<T> computed(Key<T> key, Function<TaskContext, T> value) {
+        return new PostTask<>(key, value, true);
     }
 
     @Override

@@ -24,11 +24,17 @@ public final class RaceTask extends CompositeTask {
 
     @Override
     public void step(TaskContext context) throws Exception {
-        for (int i = 0; i < children.size() && winner < 0; i++) {
+        // as WPILib's race group: every child gets this cycle's step; all that finished end normally
+        for (int i = 0; i < children.size(); i++) {
+            if (!running[i]) {
+                continue;
+            }
             Task t = children.get(i);
             t.step(context);
             if (t.finished(context)) {
-                winner = i;
+                if (winner < 0) {
+                    winner = i;
+                }
                 running[i] = false;
                 t.end(context, false);
             }

@@ -38,8 +38,9 @@ public final class Tasks {
         return new PostTask<>(key, value);
     }
 
-    public static <T> Task post(Key<T> key, Function<TaskContext, T> value) {
-        return new PostTask<>(key, value);
+    /** Posts a value computed when the task runs. */
+    public static <T> Task postComputed(Key<T> key, Function<TaskContext, T> value) {
+        return PostTask.computed(key, value);
     }
 
     public static Task run(String name, InstantTask.Action action) {

@@ -1,0 +1,21 @@
+package edu.robotics.framework.runtime;
+
+import edu.robotics.framework.ModuleState;
+
+/**
+ * A snapshot of one module for status lines, the injection server's listing and tests.
+ *
+ * @param name      instance name
+ * @param type      role
+ * @param className implementation class
+ * @param state     lifecycle state
+ * @param rateHz    recent callback rate (sense rate for sensors), Hz
+ * @param callbacks callbacks run
+ * @param failures  callbacks that threw
+ * @param restarts  restarts after failures
+ * @param lastError the last failure, or ""
+ * @param origin    file:line, "default", or "injected from PEER"
+ */
+public record ModuleView(String name, ModuleType type, String className, ModuleState state, double rateHz,
+                         long callbacks, long failures, long restarts, String lastError, String origin) {
+}

@@ -1,0 +1,189 @@
+package edu.robotics.framework.runtime.schedule;
+
+import edu.robotics.framework.Clock;
+import java.time.Duration;
+import java.util.PriorityQueue;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.locks.LockSupport;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * A strand with its own thread. The thread parks until the next timer is due or an action is
+ * queued, which keeps periodic callbacks within tens of microseconds of their deadline on an idle
+ * machine (no shared pool to queue behind).
+ */
+final class ThreadStrand implements Strand {
+    private static final Logger LOG = LoggerFactory.getLogger(ThreadStrand.class);
+    private static final AtomicLong TIMER_SEQUENCE = new AtomicLong();
+
+    private final String name;
+    private final Clock clock;
+    private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
+    private final PriorityQueue<Timer> timers = new PriorityQueue<>();
+    private final Thread thread;
+    private volatile boolean running = true;
+    private volatile long busySince = Long.MIN_VALUE;
+
+    ThreadStrand(String name, Clock clock) {
+        this.name = name;
+        this.clock = clock;
+        this.thread = new Thread(this::loop, name);
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    @Override
+    public String name() {
+        return name;
+    }
+
+    @Override
+    public void execute(Runnable action) {
+        if (!running) {
+            return;
+        }
+        queue.add(action);
+        LockSupport.unpark(thread);
+    }
+
+    @Override
+    public Cancellable schedule(long atNanos, Runnable action) {
+        Timer t = new Timer(atNanos, TIMER_SEQUENCE.incrementAndGet(), action);
+        synchronized (timers) {
+            timers.add(t);
+        }
+        LockSupport.unpark(thread);
+        return t;
+    }
+
+    @Override
+    public <T> T call(Callable<T> task, Duration bound) throws Exception {
+        if (Thread.currentThread() == thread) {
+            return task.call();
+        }
+        CompletableFuture<T> result = new CompletableFuture<>();
+        execute(() -> {
+            try {
+                result.complete(task.call());
+            } catch (Throwable e) {
+                result.completeExceptionally(e);
+            }
+        });
+        try {
+            return result.get(bound.toNanos(), TimeUnit.NANOSECONDS);
+        } catch (TimeoutException e) {
+            throw new StrandBlockedException(name + " did not respond within " + bound.toMillis() + " ms");
+        } catch (ExecutionException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof Exception ex) {
+                throw ex;
+            }
+            if (cause instanceof Error err) {
+                throw err;
+            }
+            throw e;
+        }
+    }
+
+    @Override
+    public long busySinceNanos() {
+        return busySince;
+    }
+
+    @Override
+    public void shutdown(Duration timeout) {
+        running = false;
+        LockSupport.unpark(thread);
+        if (Thread.currentThread() == thread) {
+            return;
+        }
+        try {
+            thread.join(Math.max(1, timeout.toMillis()));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        if (thread.isAlive()) {
+            thread.interrupt();
+        }
+    }
+
+    private void loop() {
+        while (running) {
+            Runnable r;
+            while (running && (r = queue.poll()) != null) {
+                run(r);
+            }
+            if (!running) {
+                break;
+            }
+            long now = clock.nanos();
+            Timer due = null;
+            long wait;
+            synchronized (timers) {
+                Timer next = timers.peek();
+                if (next != null && next.at <= now) {
+                    due = timers.poll();
+                    wait = 0;
+                } else {
+                    wait = next == null ? TimeUnit.MILLISECONDS.toNanos(100) : Math.min(next.at - now,
+                            TimeUnit.MILLISECONDS.toNanos(100));
+                }
+            }
+            if (due != null) {
+                if (!due.cancelled) {
+                    run(due.action);
+                }
+                continue;
+            }
+            if (queue.isEmpty()) {
+                LockSupport.parkNanos(this, wait);
+            }
+        }
+    }
+
+    private void run(Runnable r) {
+        busySince = clock.nanos();
+        try {
+            r.run();
+        } catch (Throwable e) {
+            // the runtime wraps module callbacks itself; anything arriving here is a runtime bug
+            LOG.error("uncaught exception on strand {}", name, e);
+        } finally {
+            busySince = Long.MIN_VALUE;
+            if (Thread.interrupted() && running) {
+                LOG.debug("strand {}: cleared interrupt left by an action", name);
+            }
+        }
+    }
+
+    private static final class Timer implements Comparable<Timer>, Cancellable {
+        final long at;
+        final long seq;
+        final Runnable action;
+        volatile boolean cancelled;
+
+        Timer(long at, long seq, Runnable action) {
+            this.at = at;
+            this.seq = seq;
+            this.action = action;
+        }
+
+        @Override
+        public int compareTo(Timer o) {
+            int c = Long.compare(at, o.at);
+            return c != 0 ? c : Long.compare(seq, o.seq);
+        }
+
+        @Override
+        public void cancel() {
+            cancelled = true;
+        }
+    }
+}
