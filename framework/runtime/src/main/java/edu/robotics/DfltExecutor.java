@@ -98,9 +98,7 @@ public final class DfltExecutor implements ITaskExecutor {
             } catch (Exception | LinkageError | AssertionError | StackOverflowError ex) {
                 it.remove();
                 finish(e, TaskState.FAILED, ex.toString());
-                if (log != null) {
-                    log.warn("task {} from {} threw: {}", e.proposal.task().name(), e.proposal.adviser(), ex.toString(), ex);
-                }
+                reportFailure(e, "threw", ex);
             }
         }
     }
@@ -113,9 +111,8 @@ public final class DfltExecutor implements ITaskExecutor {
                 e.proposal.task().end(e.context, outcome != TaskState.FINISHED);
             } catch (Exception | LinkageError | AssertionError | StackOverflowError ex) {
                 why = (detail.isEmpty() ? "" : detail + "; ") + "end() threw " + ex;
-                if (log != null) {
-                    log.warn("task {} from {}: end() threw {}", e.proposal.task().name(), e.proposal.adviser(),
-                            ex.toString(), ex);
+                if (outcome != TaskState.FAILED) {
+                    reportFailure(e, "end() threw", ex);
                 }
                 if (outcome == TaskState.FINISHED) {
                     outcome = TaskState.FAILED;
@@ -125,6 +122,26 @@ public final class DfltExecutor implements ITaskExecutor {
         e.state = outcome;
         environment.stateChanged(e, outcome, why);
     }
+
+    /**
+     * Logs a task failure: the first of a kind (adviser, task type, exception) with its stack trace,
+     * repeats only every hundredth time, so a task an adviser keeps proposing cannot flood the log.
+     */
+    private void reportFailure(Entry e, String what, Throwable ex) {
+        if (log == null) {
+            return;
+        }
+        String kind = e.proposal.adviser() + "|" + e.proposal.task().getClass().getName() + "|" + ex;
+        int n = failureCounts.merge(kind, 1, Integer::sum);
+        if (n == 1) {
+            log.warn("task {} from {} {}: {}", e.proposal.task().name(), e.proposal.adviser(), what, ex.toString(), ex);
+        } else if (n % 100 == 0) {
+            log.warn("task {} from {} {} again ({} times so far): {}", e.proposal.task().name(), e.proposal.adviser(),
+                    what, n, ex.toString());
+        }
+    }
+
+    private final java.util.Map<String, Integer> failureCounts = new java.util.HashMap<>();
 
     @Override
     public List<ActiveTask> running() {

@@ -21,6 +21,12 @@ final class ActuatorRegistry {
         return m == null ? Optional.empty() : Optional.ofNullable(type.cast(m.get(type)));
     }
 
+    /** Whether any actuator is provided under this resource. */
+    boolean provides(Resource resource) {
+        Map<Class<?>, Object> m = actuators.get(resource);
+        return m != null && !m.isEmpty();
+    }
+
     void remove(Object actuator) {
         for (Map<Class<?>, Object> m : actuators.values()) {
             m.values().removeIf(a -> a == actuator);

@@ -45,6 +45,8 @@ final class ControlLoop implements ControlLoopStatus {
     private final ModuleHost executorHost;
     private final TaskEnvironment tasks;
     private final Function<ModuleHost, Space> spaceOf;
+    private final java.util.function.Predicate<edu.robotics.framework.Resource> provided;
+    private final Set<String> warnedMissing = java.util.concurrent.ConcurrentHashMap.newKeySet();
     private final edu.robotics.framework.Clock clock;
     private final long periodNanos;
     private final Duration callBound;
@@ -57,7 +59,8 @@ final class ControlLoop implements ControlLoopStatus {
     private volatile List<ActiveTask> runningSnapshot = List.of();
 
     ControlLoop(Strand strand, Supplier<List<ModuleHost>> advisers, ModuleHost arbiterHost, ModuleHost executorHost,
-                TaskEnvironment tasks, Function<ModuleHost, Space> spaceOf, edu.robotics.framework.Clock clock,
+                TaskEnvironment tasks, Function<ModuleHost, Space> spaceOf,
+                java.util.function.Predicate<edu.robotics.framework.Resource> provided, edu.robotics.framework.Clock clock,
                 Duration period, Duration callBound) {
         this.strand = strand;
         this.advisers = advisers;
@@ -65,6 +68,7 @@ final class ControlLoop implements ControlLoopStatus {
         this.executorHost = executorHost;
         this.tasks = tasks;
         this.spaceOf = spaceOf;
+        this.provided = provided;
         this.clock = clock;
         this.periodNanos = period.toNanos();
         this.callBound = callBound;
@@ -151,8 +155,13 @@ final class ControlLoop implements ControlLoopStatus {
                 h.setBlockedReported(false);
                 for (Proposal p : plan.get().proposals()) {
                     Proposal attributed = p.from(h.name());
-                    proposals.add(attributed);
                     tasks.proposed(attributed);
+                    String missing = missingResource(attributed);
+                    if (missing != null) {
+                        tasks.rejected(attributed, missing);
+                        continue;
+                    }
+                    proposals.add(attributed);
                 }
             }
         }
@@ -174,6 +183,22 @@ final class ControlLoop implements ControlLoopStatus {
             cycles.incrementAndGet();
             executorHost.setBlockedReported(false);
         }
+    }
+
+    /** Why a proposal cannot run (a resource nobody provides), or null. Warns once per adviser and resource. */
+    private String missingResource(Proposal p) {
+        for (edu.robotics.framework.Resource r : p.task().requirements()) {
+            if (!provided.test(r)) {
+                String why = "no module provides resource '" + r + "' (is the base driver, e.g. P3ATSonar or"
+                        + " P3ATBump, in the configuration?)";
+                if (warnedMissing.add(p.adviser() + "/" + r)) {
+                    LOG.warn("{} proposes {}, which needs resource '{}': {}; rejecting such tasks", p.adviser(),
+                            p.task().name(), r, why);
+                }
+                return why;
+            }
+        }
+        return null;
     }
 
     private Decision arbitrate(List<Proposal> proposals, List<ActiveTask> running) {

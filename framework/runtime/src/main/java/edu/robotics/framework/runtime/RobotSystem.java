@@ -90,7 +90,8 @@ public final class RobotSystem implements AutoCloseable {
         this.tasks = new TaskEnvironment(space, actuators, () -> loopRef[0].cycleNanos(), this::requestSensing,
                 executorHost);
         this.control = new ControlLoop(controlStrand, this::adviserHosts, arbiterHost, executorHost, tasks,
-                h -> contexts.get(h).space(), scheduler.clock(), settings.controlPeriod(), settings.controlCallBound());
+                h -> contexts.get(h).space(), actuators::provides, scheduler.clock(), settings.controlPeriod(),
+                settings.controlCallBound());
         loopRef[0] = control;
         controlRef[0] = control;
         this.status = new StatusReporter(this, scheduler, settings);

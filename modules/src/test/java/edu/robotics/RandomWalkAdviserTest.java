@@ -1,0 +1,112 @@
+package edu.robotics;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import edu.robotics.framework.Resource;
+import edu.robotics.framework.data.BumperState;
+import edu.robotics.framework.data.SonarReadings;
+import edu.robotics.framework.motion.DriveActuator;
+import edu.robotics.framework.motion.DriveLimits;
+import edu.robotics.framework.testkit.TestSystem;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class RandomWalkAdviserTest {
+
+    /** Records the commanded velocities. */
+    static final class RecordingDrive implements DriveActuator {
+        final List<double[]> commands = new ArrayList<>();
+
+        @Override
+        public void setVelocity(double v, double w) {
+            commands.add(new double[] {v, w});
+        }
+
+        @Override
+        public void stop() {
+            commands.add(new double[] {0, 0});
+        }
+
+        @Override
+        public DriveLimits limits() {
+            return new DriveLimits(700, 2);
+        }
+
+        double[] last() {
+            return commands.get(commands.size() - 1);
+        }
+    }
+
+    private static TestSystem system(RecordingDrive drive, long seed) throws Exception {
+        return TestSystem.builder().adviser(new RandomWalkAdviser())
+                .parameter("RandomWalkAdviser.seed", Long.toString(seed))
+                .actuator(Resource.DRIVE, DriveActuator.class, drive).build();
+    }
+
+    @Test
+    void keepsTheRobotWanderingWithLegsAndTurns() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = system(drive, 42)) {
+            sys.advance(Duration.ofSeconds(60));
+            long forward = drive.commands.stream().filter(c -> c[0] > 0 && c[1] == 0).count();
+            long turning = drive.commands.stream().filter(c -> c[0] == 0 && c[1] != 0).count();
+            assertThat(forward).as("forward commands").isGreaterThan(50);
+            assertThat(turning).as("turn commands").isGreaterThan(50);
+            // a new leg follows each one: the drive is commanded in nearly every control cycle
+            assertThat(drive.commands.size()).isGreaterThan(550);
+        }
+    }
+
+    @Test
+    void theSameSeedGivesTheSameWalk() throws Exception {
+        RecordingDrive a = new RecordingDrive();
+        RecordingDrive b = new RecordingDrive();
+        try (TestSystem s1 = system(a, 7); TestSystem s2 = system(b, 7)) {
+            s1.advance(Duration.ofSeconds(20));
+            s2.advance(Duration.ofSeconds(20));
+        }
+        assertThat(a.commands).hasSameSizeAs(b.commands);
+        for (int i = 0; i < a.commands.size(); i++) {
+            assertThat(a.commands.get(i)).containsExactly(b.commands.get(i));
+        }
+    }
+
+    @Test
+    void aPressedFrontBumperBacksTheRobotUpAtOnce() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = system(drive, 3)) {
+            sys.advance(Duration.ofMillis(1000));
+            sys.post(BumperState.KEY, new BumperState(0b00100, 0, 5, 5, sys.clock().nanos()));
+            // the bumper post triggers a control cycle immediately: the escape starts now
+            assertThat(drive.last()[0]).isEqualTo(-150.0);
+            sys.advance(Duration.ofMillis(500));
+            assertThat(drive.last()[0]).isEqualTo(-150.0);
+        }
+    }
+
+    @Test
+    void anObstacleAheadOnSonarTurnsInsteadOfDrivingOn() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        double[] x = new double[16];
+        double[] y = new double[16];
+        double[] th = new double[16];
+        int[] ranges = new int[16];
+        for (int i = 0; i < 16; i++) {
+            th[i] = Math.toRadians(i < 8 ? 90 - i * 25 : 180);
+            ranges[i] = 4000;
+        }
+        ranges[3] = 300;
+        ranges[4] = 300;
+        th[3] = Math.toRadians(10);
+        th[4] = Math.toRadians(-10);
+        try (TestSystem sys = system(drive, 11)) {
+            for (int t = 0; t < 100; t++) {
+                sys.post(SonarReadings.KEY, new SonarReadings(ranges, x, y, th, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+            }
+            assertThat(drive.commands).allMatch(c -> c[0] <= 0, "never drives forward into the obstacle");
+        }
+    }
+}
