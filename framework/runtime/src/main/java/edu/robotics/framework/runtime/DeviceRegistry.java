@@ -34,13 +34,13 @@ final class DeviceRegistry {
 
     private final Scheduler scheduler;
     private final ICollaborationSpace space;
-    private final Parameters parameters;
+    private final java.util.function.Supplier<Parameters> parameters;
     private final ControlLoopStatus control;
     private final ActuatorRegistry actuators;
     private final Map<String, Entry> devices = new LinkedHashMap<>();
 
-    DeviceRegistry(Scheduler scheduler, ICollaborationSpace space, Parameters parameters, ControlLoopStatus control,
-                   ActuatorRegistry actuators) {
+    DeviceRegistry(Scheduler scheduler, ICollaborationSpace space, java.util.function.Supplier<Parameters> parameters,
+                   ControlLoopStatus control, ActuatorRegistry actuators) {
         this.scheduler = scheduler;
         this.space = space;
         this.parameters = parameters;
@@ -191,7 +191,7 @@ final class DeviceRegistry {
 
                 @Override
                 public Parameters parameters() {
-                    return parameters;
+                    return parameters.get();
                 }
 
                 @Override

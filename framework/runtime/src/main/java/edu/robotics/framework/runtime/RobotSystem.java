@@ -44,7 +44,7 @@ public final class RobotSystem implements AutoCloseable {
     private final SystemPlan plan;
     private final Scheduler scheduler;
     private final RuntimeSettings settings;
-    private final ParameterTable parameters;
+    private volatile ParameterTable parameters;
     private final ICollaborationSpace space;
     private final ActuatorRegistry actuators = new ActuatorRegistry();
     private final DeviceRegistry devices;
@@ -55,6 +55,7 @@ public final class RobotSystem implements AutoCloseable {
     private final TaskEnvironment tasks;
     private final ControlLoop control;
     private final StatusReporter status;
+    private final ControlLoopStatus controlStatus;
     private final CountDownLatch stopped = new CountDownLatch(1);
     private volatile Phase phase = Phase.NEW;
     private Thread shutdownHook;
@@ -80,7 +81,9 @@ public final class RobotSystem implements AutoCloseable {
                 return controlRef[0] == null ? 0 : controlRef[0].cycles();
             }
         };
-        this.devices = new DeviceRegistry(scheduler, space, all, controlStatus, actuators);
+        this.controlStatus = controlStatus;
+        this.devices = new DeviceRegistry(scheduler, space, () -> new ModuleParameters(null, this.parameters),
+                controlStatus, actuators);
         for (ModuleSpec m : plan.modules()) {
             hosts.add(newHost(m, controlStatus));
         }
@@ -98,12 +101,16 @@ public final class RobotSystem implements AutoCloseable {
     }
 
     private ModuleHost newHost(ModuleSpec m, ControlLoopStatus controlStatus) {
+        return newHost(m, controlStatus, parameters);
+    }
+
+    private ModuleHost newHost(ModuleSpec m, ControlLoopStatus controlStatus, ParameterTable table) {
         Strand strand = scheduler.strand("module " + m.name());
         Logger log = LoggerFactory.getLogger("module." + m.name());
         ModuleHost h = new ModuleHost(m, strand, scheduler.clock(), settings.restartLimit(),
                 new WorkerSet(m.name(), scheduler, log));
         Space view = new SpaceView(space, m.name(), h::deliver, h::track);
-        contexts.put(h, h.new Context(view, new ModuleParameters(m.namespace(), parameters),
+        contexts.put(h, h.new Context(view, new ModuleParameters(m.namespace(), table),
                 devices.forModule(m.name()), controlStatus));
         return h;
     }
@@ -318,6 +325,9 @@ public final class RobotSystem implements AutoCloseable {
         h.workers.stopAll(bound);
         devices.release(h.name(), bound);
         h.strand().shutdown(bound);
+        if (phase == Phase.STOPPING) {
+            closePlugin(h.spec());
+        }
     }
 
     /** Stops the system when the JVM receives SIGINT or SIGTERM. */
@@ -336,6 +346,205 @@ public final class RobotSystem implements AutoCloseable {
     @Override
     public void close() {
         stop();
+    }
+
+    // ---- run-time changes (module injection) -------------------------------------------------------
+
+    /**
+     * Adds a sensor or adviser to the running system: declares and validates its parameters,
+     * configures and activates it, and starts driving it, without disturbing anything else. On any
+     * failure the module is closed again and the system is exactly as before.
+     *
+     * @param spec   the module (its name must not be taken)
+     * @param params its parameter lines (its own keys, or device keys not yet set)
+     * @return the new module's view
+     */
+    public synchronized ModuleView inject(ModuleSpec spec, List<edu.robotics.framework.runtime.config.ConfigFile.ParameterLine> params)
+            throws ModuleChangeException {
+        requireRunning();
+        requireInjectable(spec);
+        if (findHost(spec.name()) != null) {
+            throw new ModuleChangeException("a module named " + spec.name() + " is already running; use replace");
+        }
+        ParameterTable extended = InjectedParameters.extend(parameters, spec, params);
+        ModuleHost h = bringUp(spec, extended);
+        hosts.add(h);
+        parameters = extended;
+        LOG.info("module {} ({}) injected: {}", spec.name(), spec.type().configName(), spec.origin());
+        return view(h);
+    }
+
+    /**
+     * Removes a sensor or adviser: its tasks are interrupted, then it is deactivated and closed, its
+     * devices released and its plugin class loader closed. The space keeps everything it posted.
+     */
+    public synchronized void remove(String name) throws ModuleChangeException {
+        requireRunning();
+        ModuleHost h = findHost(name);
+        if (h == null) {
+            throw new ModuleChangeException("no module named " + name + " (running: " + names() + ")");
+        }
+        requireInjectable(h.spec());
+        interruptTasksOf(name);
+        tearDown(h);
+        hosts.remove(h);
+        LOG.info("module {} removed", name);
+    }
+
+    /**
+     * Hot-swaps a sensor or adviser for a new implementation under the same name: the new one is
+     * configured first (if that fails, the old one keeps running untouched), then the old one is
+     * deactivated and the new one activated; if activation fails, the old one is reactivated. The
+     * space keeps its knowledge throughout.
+     */
+    public synchronized ModuleView replace(String name, ModuleSpec replacement,
+                                           List<edu.robotics.framework.runtime.config.ConfigFile.ParameterLine> params)
+            throws ModuleChangeException {
+        requireRunning();
+        ModuleHost old = findHost(name);
+        if (old == null) {
+            throw new ModuleChangeException("no module named " + name + " (running: " + names() + ")");
+        }
+        requireInjectable(old.spec());
+        if (replacement.type() != old.type()) {
+            throw new ModuleChangeException(name + " is an " + old.type().configName() + "; its replacement must be"
+                    + " one too, not an " + replacement.type().configName());
+        }
+        requireInjectable(replacement);
+        ModuleSpec named = new ModuleSpec(replacement.type(), name, replacement.instance(), replacement.origin(),
+                replacement.plugin());
+        ParameterTable extended = InjectedParameters.extend(parameters, named, params);
+        ModuleHost fresh = newHost(named, controlStatus, extended);
+        configureForChange(fresh);
+        interruptTasksOf(name);
+        // the old module stays armed while inactive (its callbacks are skipped), so a rollback is one activate()
+        deactivate(old, settings.configureBound());
+        try {
+            activateForChange(fresh);
+        } catch (ModuleChangeException e) {
+            closeQuietly(fresh);
+            try {
+                old.lifecycle("activate", () -> old.module().activate(), settings.configureBound());
+                old.setState(ModuleState.ACTIVE);
+            } catch (Exception ex) {
+                old.markFailed();
+                LOG.error("module {}: could not reactivate the old version after a failed replace: {}", name,
+                        describe(ex));
+            }
+            throw e;
+        }
+        int index = hosts.indexOf(old);
+        hosts.set(index, fresh);
+        old.disarm();
+        close(old, settings.configureBound());
+        closePlugin(old.spec());
+        parameters = extended;
+        LOG.info("module {} replaced by {} ({})", name, named.instance().getClass().getName(), named.origin());
+        return view(fresh);
+    }
+
+    private void requireRunning() throws ModuleChangeException {
+        if (phase != Phase.RUNNING) {
+            throw new ModuleChangeException("the system is not running (" + phase + ")");
+        }
+    }
+
+    private static void requireInjectable(ModuleSpec spec) throws ModuleChangeException {
+        if (spec.type().single()) {
+            throw new ModuleChangeException("a system has exactly one " + spec.type().configName()
+                    + ": it cannot be injected, removed or replaced at run time (only ISensor and IAdviser modules can)");
+        }
+    }
+
+    private ModuleHost findHost(String name) {
+        for (ModuleHost h : hosts) {
+            if (h.name().equals(name)) {
+                return h;
+            }
+        }
+        return null;
+    }
+
+    private String names() {
+        StringBuilder sb = new StringBuilder();
+        for (ModuleHost h : hosts) {
+            if (sb.length() > 0) {
+                sb.append(", ");
+            }
+            sb.append(h.name());
+        }
+        return sb.toString();
+    }
+
+    private ModuleHost bringUp(ModuleSpec spec, ParameterTable table) throws ModuleChangeException {
+        ModuleHost h = newHost(spec, controlStatus, table);
+        configureForChange(h);
+        try {
+            activateForChange(h);
+        } catch (ModuleChangeException e) {
+            closeQuietly(h);
+            throw e;
+        }
+        return h;
+    }
+
+    private void configureForChange(ModuleHost h) throws ModuleChangeException {
+        try {
+            configure(h);
+        } catch (StartupException e) {
+            closeQuietly(h);
+            throw new ModuleChangeException(e.getMessage(), e.getCause());
+        }
+    }
+
+    private void activateForChange(ModuleHost h) throws ModuleChangeException {
+        try {
+            activate(h);
+        } catch (StartupException e) {
+            throw new ModuleChangeException(e.getMessage(), e.getCause());
+        }
+    }
+
+    private void closeQuietly(ModuleHost h) {
+        h.disarm();
+        if (h.state() == ModuleState.ACTIVE) {
+            deactivate(h, settings.configureBound());
+        }
+        close(h, settings.configureBound());
+    }
+
+    private void tearDown(ModuleHost h) {
+        h.disarm();
+        if (h.state() == ModuleState.ACTIVE || h.state() == ModuleState.RESTARTING) {
+            deactivate(h, settings.configureBound());
+        }
+        close(h, settings.configureBound());
+        closePlugin(h.spec());
+    }
+
+    private static void closePlugin(ModuleSpec spec) {
+        if (spec.plugin().isPresent() && spec.origin().startsWith("injected")) {
+            try {
+                spec.plugin().get().close();
+            } catch (java.io.IOException e) {
+                LOG.warn("could not close the class loader of {}: {}", spec.name(), e.toString());
+            }
+        }
+    }
+
+    private void interruptTasksOf(String adviser) {
+        try {
+            executorHost.lifecycle("interrupt tasks of " + adviser, () -> {
+                ITaskExecutor executor = (ITaskExecutor) executorHost.module();
+                for (edu.robotics.framework.task.ActiveTask t : executor.running()) {
+                    if (t.adviser().equals(adviser)) {
+                        executor.interrupt(t, adviser + " was removed");
+                    }
+                }
+            }, settings.controlCallBound());
+        } catch (Exception e) {
+            LOG.warn("could not interrupt the tasks of {}: {}", adviser, describe(e));
+        }
     }
 
     // ---- views --------------------------------------------------------------------------------------

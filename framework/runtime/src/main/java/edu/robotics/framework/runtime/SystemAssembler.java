@@ -9,9 +9,6 @@ import edu.robotics.framework.runtime.loading.ModuleClassFinder;
 import edu.robotics.framework.runtime.params.DeclarationCollector;
 import edu.robotics.framework.runtime.params.ParameterTable;
 import java.io.IOException;
-import java.lang.reflect.Constructor;
-import java.lang.reflect.InvocationTargetException;
-import java.lang.reflect.Modifier;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -180,43 +177,12 @@ public final class SystemAssembler {
                     + " or in modules.dir" + hint));
             return Optional.empty();
         }
-        Class<?> c = found.get().type();
-        if (!type.api().isAssignableFrom(c)) {
-            List<String> roles = new ArrayList<>();
-            for (ModuleType t : ModuleType.values()) {
-                if (t.api().isAssignableFrom(c)) {
-                    roles.add(t.configName());
-                }
-            }
-            String what = roles.isEmpty() ? "is not a framework module (it implements no module type)"
-                    : "is an " + String.join(" and ", roles) + ", not an " + type.configName()
-                    + " (write " + roles.get(0) + "=" + className + ")";
-            errors.add(new ConfigError(file, lineNo, className + " " + what));
-            return Optional.empty();
-        }
-        if (c.isInterface() || Modifier.isAbstract(c.getModifiers())) {
-            errors.add(new ConfigError(file, lineNo, className + " is abstract: name a concrete class"));
-            return Optional.empty();
-        }
-        if (!Modifier.isPublic(c.getModifiers())) {
-            errors.add(new ConfigError(file, lineNo, className + " is not public"));
-            return Optional.empty();
-        }
-        Constructor<?> ctor;
         try {
-            ctor = c.getConstructor();
-        } catch (NoSuchMethodException e) {
-            errors.add(new ConfigError(file, lineNo, className + " has no public no-argument constructor"));
-            return Optional.empty();
-        }
-        try {
-            IModule m = (IModule) ctor.newInstance();
+            IModule m = ModuleFactory.create(found.get().type(), type);
             String origin = lineNo > 0 ? file + ":" + lineNo : "default";
             return Optional.of(new ModuleSpec(type, className, m, origin, found.get().plugin()));
-        } catch (InvocationTargetException e) {
-            errors.add(new ConfigError(file, lineNo, "constructor of " + className + " threw " + e.getCause()));
-        } catch (ReflectiveOperationException | LinkageError e) {
-            errors.add(new ConfigError(file, lineNo, "cannot instantiate " + className + ": " + e));
+        } catch (ModuleFactory.RefusedException e) {
+            errors.add(new ConfigError(file, lineNo, e.getMessage()));
         }
         return Optional.empty();
     }

@@ -1,0 +1,111 @@
+package edu.robotics.framework.runtime.loading;
+
+import edu.robotics.framework.IModule;
+import edu.robotics.framework.runtime.ModuleChangeException;
+import edu.robotics.framework.runtime.ModuleFactory;
+import edu.robotics.framework.runtime.ModuleSpec;
+import edu.robotics.framework.runtime.ModuleType;
+import java.io.IOException;
+import java.nio.file.FileSystems;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.ArrayList;
+import java.util.Enumeration;
+import java.util.List;
+import java.util.Optional;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipFile;
+
+/**
+ * Turns the bytes of a module jar received over the network into a module instance: the bytes go
+ * to a private temporary file (no path from the client is ever used), the jar gets its own class
+ * loader over the framework API, and the named class must be in that jar and be a valid module of
+ * the declared type. On any failure the loader is closed and the file deleted.
+ */
+public final class InjectedJar {
+    private InjectedJar() {
+    }
+
+    /**
+     * Loads {@code className} from jar bytes as a module of {@code type}.
+     *
+     * @param name      the instance name to give it (null: its simple class name)
+     * @param origin    where it came from, for logs and listings ({@code "injected from 10.0.0.5:40012"})
+     * @param directory a private directory for the temporary jar files
+     */
+    public static ModuleSpec load(byte[] jar, String className, ModuleType type, String name, String origin,
+                                  ApiOnlyClassLoader api, Path directory) throws ModuleChangeException {
+        if (!className.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*")) {
+            throw new ModuleChangeException("'" + className + "' is not a Java class name");
+        }
+        Path file;
+        try {
+            Files.createDirectories(directory);
+            file = Files.createTempFile(directory, "injected-", ".jar");
+            if (FileSystems.getDefault().supportedFileAttributeViews().contains("posix")) {
+                Files.setPosixFilePermissions(file, PosixFilePermissions.fromString("rw-------"));
+            }
+            Files.write(file, jar);
+        } catch (IOException e) {
+            throw new ModuleChangeException("cannot store the uploaded jar: " + e.getMessage(), e);
+        }
+        PluginJar plugin;
+        try {
+            plugin = PluginJar.open(file, api, true);
+        } catch (IOException e) {
+            deleteQuietly(file);
+            throw new ModuleChangeException("the upload is not a usable jar: " + e.getMessage(), e);
+        }
+        try {
+            if (!plugin.contains(className)) {
+                throw new ModuleChangeException("the jar has no class " + className + " (it has: " + classesIn(file) + ")");
+            }
+            Class<?> c;
+            try {
+                c = plugin.load(className);
+            } catch (ClassNotFoundException | LinkageError e) {
+                throw new ModuleChangeException("cannot load " + className + " from the jar: " + e, e);
+            }
+            IModule module;
+            try {
+                module = ModuleFactory.create(c, type);
+            } catch (ModuleFactory.RefusedException e) {
+                throw new ModuleChangeException(e.getMessage(), e);
+            }
+            String instanceName = name == null || name.isBlank() ? c.getSimpleName() : name;
+            return new ModuleSpec(type, instanceName, module, origin, Optional.of(plugin));
+        } catch (ModuleChangeException | RuntimeException e) {
+            try {
+                plugin.close();
+            } catch (IOException ignored) {
+                // deleting a temporary file we own failed: it is in our private directory
+            }
+            throw e;
+        }
+    }
+
+    private static String classesIn(Path jar) {
+        List<String> names = new ArrayList<>();
+        try (ZipFile z = new ZipFile(jar.toFile())) {
+            Enumeration<? extends ZipEntry> en = z.entries();
+            while (en.hasMoreElements() && names.size() < 10) {
+                String n = en.nextElement().getName();
+                if (n.endsWith(".class") && !n.contains("$")) {
+                    names.add(n.substring(0, n.length() - 6).replace('/', '.'));
+                }
+            }
+        } catch (IOException e) {
+            return "unreadable";
+        }
+        return names.isEmpty() ? "no classes" : String.join(", ", names);
+    }
+
+    private static void deleteQuietly(Path p) {
+        try {
+            Files.deleteIfExists(p);
+        } catch (IOException ignored) {
+            // a leftover in our private temporary directory
+        }
+    }
+}
