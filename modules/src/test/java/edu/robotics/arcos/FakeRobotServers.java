@@ -44,6 +44,20 @@ public final class FakeRobotServers {
             }
         }
 
+        /** The robot's commanded translational velocity, mm/s. */
+        public double velocityMmS() {
+            synchronized (server.robot) {
+                return server.robot.velMmS;
+            }
+        }
+
+        /** Every command the robot received so far, as text ({@code "VEL 200"}), in order. */
+        public java.util.List<String> received() {
+            synchronized (server.robot) {
+                return server.robot.received.stream().map(r -> r.command().toString()).toList();
+            }
+        }
+
         @Override
         public void close() throws Exception {
             server.close();

@@ -1,0 +1,94 @@
+package edu.robotics;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import edu.robotics.arcos.FakeRobotServers;
+import edu.robotics.framework.AdviserContext;
+import edu.robotics.framework.IAdviser;
+import edu.robotics.framework.ModuleContext;
+import edu.robotics.framework.data.BumperState;
+import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.data.SonarReadings;
+import edu.robotics.framework.motion.DriveForTask;
+import edu.robotics.framework.task.Plan;
+import edu.robotics.framework.testkit.TestSystem;
+import java.time.Duration;
+import java.util.List;
+import java.util.function.BooleanSupplier;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The P3AT modules in the real runtime (TestSystem, manual clock) against a fake robot on a
+ * loopback port: both sensors share one connection, a drive task reaches the robot, and stopping
+ * the system puts the stop sequence on the wire. The link is real I/O on its own thread, so the
+ * test advances the manual clock one control period per status packet received.
+ */
+class P3atSystemTest {
+    private final FakeRobotServers.Handle robot = FakeRobotServers.start();
+
+    @AfterEach
+    void tearDown() throws Exception {
+        robot.close();
+    }
+
+    /** Proposes one drive task on its first cycle. */
+    public static final class DriveOnce implements IAdviser {
+        private boolean done;
+
+        @Override
+        public void configure(ModuleContext context) {
+        }
+
+        @Override
+        public Plan advise(AdviserContext context) {
+            if (done) {
+                return Plan.none();
+            }
+            done = true;
+            return Plan.of(5, new DriveForTask(200, 0, Duration.ofSeconds(30)));
+        }
+    }
+
+    /** Advances one control period each time a new pose arrives, until the condition holds. */
+    private static void runUntil(TestSystem sys, BooleanSupplier condition, String what) throws Exception {
+        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
+        int poses = sys.space().history(Pose2D.ROBOT_POSE).size();
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("timed out waiting until " + what);
+            }
+            int now = sys.space().history(Pose2D.ROBOT_POSE).size();
+            if (now > poses) {
+                poses = now;
+                sys.advance(Duration.ofMillis(100));
+            } else {
+                Thread.sleep(2); // waiting for the robot's next packet over the socket
+                sys.runUntilIdle();
+            }
+        }
+    }
+
+    @Test
+    void bothSensorsShareTheBaseAndADriveTaskMovesTheRobotUntilShutdownStopsIt() throws Exception {
+        List<String> sent;
+        try (TestSystem sys = TestSystem.builder().sensor(new P3ATSonar()).sensor(new P3ATBump())
+                .adviser(new DriveOnce()).parameter("p3at.port", robot.deviceContext().parameters()
+                        .string("p3at.port")).build()) {
+            assertThat(robot.connections()).isEqualTo(1);
+            runUntil(sys, () -> robot.velocityMmS() == 200, "the robot drives at 200 mm/s");
+            runUntil(sys, () -> sys.latest(SonarReadings.KEY).isPresent() && sys.latest(BumperState.KEY).isPresent(),
+                    "sonar and bumpers are posted");
+            assertThat(robot.received()).contains("ENABLE 1", "VEL 200");
+            sent = robot.received();
+        }
+        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
+        while (!robot.received().subList(sent.size(), robot.received().size()).contains("CLOSE 1")
+                && System.nanoTime() < deadline) {
+            Thread.sleep(2); // the bytes are on the socket; the robot's thread reads them
+        }
+        List<String> after = robot.received().subList(sent.size(), robot.received().size());
+        assertThat(after).containsSubsequence("STOP", "ENABLE 0", "CLOSE 1");
+        assertThat(robot.velocityMmS()).isZero();
+    }
+}
