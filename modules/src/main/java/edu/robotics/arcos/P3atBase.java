@@ -15,6 +15,7 @@ import edu.robotics.io.ByteLinks;
 import edu.robotics.io.PortSpec;
 import java.io.IOException;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -60,6 +61,7 @@ public final class P3atBase implements SharedDevice {
     private final long createdNanos;
 
     // guarded by lock
+    private final List<RobotStatus> toPublish = new ArrayList<>();
     private ByteLink link;
     private String state = "connecting";
     private long reconnects;
@@ -277,9 +279,12 @@ public final class P3atBase implements SharedDevice {
                         break;
                     }
                 }
+                // posts go out without the lock: a slow space listener must not delay systemStopping()
+                publish();
                 checkFirstConnectionTimeout();
                 postHealth(now, false);
             }
+            publish();
         } catch (IOException e) {
             reason = e.getMessage();
             synchronized (lock) {
@@ -328,6 +333,29 @@ public final class P3atBase implements SharedDevice {
                 }
             }
             // a Disconnect is left to the link thread, which sees `stopping` and closes the link
+        }
+    }
+
+    /** Posts pose and state and calls the subscribers for the SIPs decoded so far; call without the lock. */
+    private void publish() {
+        List<RobotStatus> batch;
+        synchronized (lock) {
+            if (toPublish.isEmpty()) {
+                return;
+            }
+            batch = List.copyOf(toPublish);
+            toPublish.clear();
+        }
+        for (RobotStatus status : batch) {
+            context.space().post(Pose2D.ROBOT_POSE, status.pose());
+            context.space().post(BaseState.KEY, status.state());
+            for (Consumer<RobotStatus> s : subscribers) {
+                try {
+                    s.accept(status);
+                } catch (RuntimeException e) {
+                    log.warn("p3at: a status subscriber failed: {}", e.toString());
+                }
+            }
         }
     }
 
@@ -381,15 +409,7 @@ public final class P3atBase implements SharedDevice {
 
         @Override
         public void status(RobotStatus status) {
-            context.space().post(Pose2D.ROBOT_POSE, status.pose());
-            context.space().post(BaseState.KEY, status.state());
-            for (Consumer<RobotStatus> s : subscribers) {
-                try {
-                    s.accept(status);
-                } catch (RuntimeException e) {
-                    log.warn("p3at: a status subscriber failed: {}", e.toString());
-                }
-            }
+            toPublish.add(status);
         }
 
         @Override
