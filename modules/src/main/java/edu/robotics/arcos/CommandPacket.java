@@ -1,5 +1,6 @@
 package edu.robotics.arcos;
 
+import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.Optional;
 
@@ -104,7 +105,7 @@ public record CommandPacket(int number, ArgumentKind kind, int value, boolean ha
         return switch (kind) {
             case NONE -> name;
             case INT -> hasValue ? name + " " + value : name + " (int, no value)";
-            case STRING -> name + " \"" + new String(bytes, java.nio.charset.StandardCharsets.ISO_8859_1) + "\"";
+            case STRING -> name + " \"" + new String(bytes, StandardCharsets.ISO_8859_1) + "\"";
             case RAW -> name + " [" + ArcosFrame.hex(bytes) + "]";
         };
     }

@@ -5,6 +5,7 @@ import edu.robotics.framework.data.BumperState;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.SonarReadings;
 import edu.robotics.framework.motion.DriveLimits;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import org.slf4j.Logger;
@@ -262,10 +263,10 @@ public final class P3atDriver {
         return new DriveLimits(v, w);
     }
 
-    private java.time.Duration keepAliveFor(ConfigPac config) {
-        java.time.Duration k = settings.keepAlive();
+    private Duration keepAliveFor(ConfigPac config) {
+        Duration k = settings.keepAlive();
         if (config != null && config.watchdogMs() > 0 && k.toMillis() * 2 > config.watchdogMs()) {
-            java.time.Duration safer = java.time.Duration.ofMillis(Math.max(50, config.watchdogMs() / 4));
+            Duration safer = Duration.ofMillis(Math.max(50, config.watchdogMs() / 4));
             LOG.warn("{}: keep-alive {} ms is not well inside the robot's {} ms watchdog; using {} ms", linkName,
                     k.toMillis(), config.watchdogMs(), safer.toMillis());
             return safer;

@@ -427,6 +427,17 @@ public final class Sip {
         return extra.clone();
     }
 
+    /** Equal when the packets they encode to are equal. */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Sip s && Arrays.equals(s.encode(), encode());
+    }
+
+    @Override
+    public int hashCode() {
+        return Arrays.hashCode(encode());
+    }
+
     @Override
     public String toString() {
         return String.format("SIP[0x%02X x=%d y=%d th=%d L=%d R=%d bat=%d stall=%04X flags=%04X sonar=%d opt=%d]",
@@ -568,13 +579,4 @@ public final class Sip {
         }
     }
 
-    @Override
-    public boolean equals(Object o) {
-        return o instanceof Sip s && Arrays.equals(s.encode(), encode());
-    }
-
-    @Override
-    public int hashCode() {
-        return Arrays.hashCode(encode());
-    }
 }
