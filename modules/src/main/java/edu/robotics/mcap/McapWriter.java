@@ -432,9 +432,9 @@ public final class McapWriter implements Closeable {
         scratch.reset();
         at = scratch.beginRecord(OP_FOOTER);
         scratch.u64(summaryStart).u64(summaryOffsetStart);
+        scratch.endRecord(at, 4); // the CRC covers the Footer's prefix, so fix its length first
         summaryCrc.update(scratch.array(), 0, scratch.size());
         scratch.u32(summaryCrc.getValue());
-        scratch.endRecord(at);
         section = Section.NONE;
         emitScratch();
         emit(magic(), 0, MAGIC_LENGTH);
