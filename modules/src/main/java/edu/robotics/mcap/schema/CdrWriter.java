@@ -1,0 +1,62 @@
+package edu.robotics.mcap.schema;
+
+import java.io.ByteArrayOutputStream;
+import java.nio.charset.StandardCharsets;
+
+/**
+ * Writes plain little-endian CDR (XCDR1, encapsulation {@code 00 01 00 00}) with the alignment rules
+ * of {@link CdrReader}: each primitive at a multiple of its size from the end of the header.
+ */
+final class CdrWriter {
+
+    private final ByteArrayOutputStream out = new ByteArrayOutputStream(256);
+    private int bodyPosition;
+
+    CdrWriter() {
+        out.write(0x00);
+        out.write(0x01); // CDR_LE
+        out.write(0x00);
+        out.write(0x00); // options
+    }
+
+    private void align(int size) {
+        while (bodyPosition % size != 0) {
+            out.write(0);
+            bodyPosition++;
+        }
+    }
+
+    CdrWriter int32(int v) {
+        align(4);
+        for (int i = 0; i < 4; i++) {
+            out.write(v >>> (8 * i));
+        }
+        bodyPosition += 4;
+        return this;
+    }
+
+    CdrWriter float32(float v) {
+        return int32(Float.floatToRawIntBits(v));
+    }
+
+    CdrWriter string(String s) {
+        byte[] b = s.getBytes(StandardCharsets.UTF_8);
+        int32(b.length + 1);
+        out.write(b, 0, b.length);
+        out.write(0);
+        bodyPosition += b.length + 1;
+        return this;
+    }
+
+    CdrWriter float32Sequence(float[] values) {
+        int32(values.length);
+        for (float v : values) {
+            float32(v);
+        }
+        return this;
+    }
+
+    byte[] toByteArray() {
+        return out.toByteArray();
+    }
+}
