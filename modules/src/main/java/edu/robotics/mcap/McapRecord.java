@@ -67,6 +67,7 @@ public sealed interface McapRecord {
         public Channel {
             Objects.requireNonNull(topic, "topic");
             Objects.requireNonNull(messageEncoding, "messageEncoding");
+            Objects.requireNonNull(metadata, "metadata");
             metadata = Collections.unmodifiableMap(new LinkedHashMap<>(metadata));
         }
 
@@ -174,6 +175,7 @@ public sealed interface McapRecord {
     record Metadata(String name, Map<String, String> metadata) implements McapRecord {
         public Metadata {
             Objects.requireNonNull(name, "name");
+            Objects.requireNonNull(metadata, "metadata");
             metadata = Collections.unmodifiableMap(new LinkedHashMap<>(metadata));
         }
 

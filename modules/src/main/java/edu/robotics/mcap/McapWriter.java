@@ -199,6 +199,7 @@ public final class McapWriter implements Closeable {
         checkOpen();
         Objects.requireNonNull(topic, "topic");
         Objects.requireNonNull(messageEncoding, "messageEncoding");
+        Objects.requireNonNull(metadata, "metadata");
         if (schemaId != 0 && !schemas.containsKey(schemaId)) {
             throw new IllegalArgumentException("unknown schema id " + schemaId);
         }
@@ -228,7 +229,8 @@ public final class McapWriter implements Closeable {
     }
 
     /**
-     * Writes a message with the channel's next sequence number (0, 1, ... per channel).
+     * Writes a message with the channel's next sequence number: 0 for its first message, then one
+     * more than the sequence of the channel's previous message.
      *
      * @param logTime     nanoseconds, &ge; 0: when the message was recorded (readers order by it)
      * @param publishTime nanoseconds, &ge; 0: when it was produced (e.g. scan acquisition time)

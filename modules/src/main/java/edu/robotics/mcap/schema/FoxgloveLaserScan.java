@@ -10,7 +10,6 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumMap;
-import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 
@@ -213,7 +212,9 @@ public final class FoxgloveLaserScan {
 
         RangeState[] states = new RangeState[n];
         if (ext != null) {
-            b.scanCounter(integer(ext, "scan_counter", WHAT));
+            if (ext.has("scan_counter")) {
+                b.scanCounter(integer(ext, "scan_counter", WHAT));
+            }
             if (ext.has("max_range_mm")) {
                 b.maxRangeMm(Math.toIntExact(integer(ext, "max_range_mm", WHAT)));
             }
@@ -252,8 +253,7 @@ public final class FoxgloveLaserScan {
             throw new MessageDecodeException(WHAT + ": " + EXTENSION + ".range_states is not an object");
         }
         boolean[] seen = new boolean[states.length];
-        for (Iterator<Map.Entry<String, JsonNode>> it = map.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
+        for (Map.Entry<String, JsonNode> e : map.properties()) {
             RangeState state;
             try {
                 state = RangeState.valueOf(e.getKey());
