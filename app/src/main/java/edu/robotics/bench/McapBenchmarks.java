@@ -86,22 +86,24 @@ public class McapBenchmarks {
         return out.toByteArray();
     }
 
+    /** Writes the scans, closes the writer and returns the file length. */
     private static long writeTo(OutputStream out, byte[][] messages) {
-        try (McapWriter w = McapWriter.create(out, McapWriter.Options.DEFAULT)) {
-            int schema = w.registerSchema(FoxgloveLaserScan.SCHEMA_NAME, FoxgloveLaserScan.SCHEMA_ENCODING,
-                    FoxgloveLaserScan.schemaData());
-            int channel = w.registerChannel("laser/scan", FoxgloveLaserScan.MESSAGE_ENCODING, schema,
-                    FoxgloveLaserScan.channelMetadata());
-            long t = 1_700_000_000_000_000_000L;
-            for (byte[] m : messages) {
-                w.write(channel, t, t, m);
-                t += 13_333_333L;
+        try {
+            McapWriter w = McapWriter.create(out, McapWriter.Options.DEFAULT);
+            try (w) {
+                int schema = w.registerSchema(FoxgloveLaserScan.SCHEMA_NAME, FoxgloveLaserScan.SCHEMA_ENCODING,
+                        FoxgloveLaserScan.schemaData());
+                int channel = w.registerChannel("laser/scan", FoxgloveLaserScan.MESSAGE_ENCODING, schema,
+                        FoxgloveLaserScan.channelMetadata());
+                long t = 1_700_000_000_000_000_000L;
+                for (byte[] m : messages) {
+                    w.write(channel, t, t, m);
+                    t += 13_333_333L;
+                }
             }
-            w.close();
             return w.position();
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
     }
-
 }
