@@ -11,6 +11,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
+import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
@@ -64,12 +65,14 @@ public class McapBenchmarks {
         byte[][] out = new byte[n][];
         int[] mm = new int[361];
         RangeState[] states = new RangeState[361];
+        SplittableRandom random = new SplittableRandom(42);
         for (int s = 0; s < n; s++) {
             for (int i = 0; i < 361; i++) {
-                // a room of walls 2-6 m away, a little noise, one reading in 40 without echo
+                // walls 2-6 m away with the LMS200's +-15 mm noise (so that the data compresses like
+                // real scans, about 4:1), one reading in 40 without echo
                 boolean noEcho = (i * 7 + s) % 40 == 0;
                 states[i] = noEcho ? RangeState.NO_ECHO : RangeState.VALID;
-                mm[i] = noEcho ? 0 : 2000 + (int) (4000 * Math.abs(Math.sin(i * 0.02))) + (i * 31 + s * 17) % 9;
+                mm[i] = noEcho ? 0 : 2000 + (int) (4000 * Math.abs(Math.sin(i * 0.02))) + random.nextInt(-15, 16);
             }
             LaserRangeScanData scan = LaserRangeScanData.builder().scanCounter(s)
                     .acquisitionNanos(1_700_000_000_000_000_000L + s * 13_333_333L)
