@@ -16,9 +16,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * Checks the CDR {@code sensor_msgs/msg/LaserScan} codec against an independent implementation, the
- * Python {@code mcap-ros2-support} package. That package is not in requirements.txt; install it into
- * the venv to run these tests ({@code .venv/bin/pip install mcap-ros2-support==0.6.0}); without it they
- * are skipped.
+ * Python {@code mcap-ros2-support} package (pinned in requirements.txt for this test only). Skipped
+ * when the venv lacks it (an older .venv: {@code .venv/bin/pip install -r requirements.txt}).
  */
 class Ros2InteropTest {
 
