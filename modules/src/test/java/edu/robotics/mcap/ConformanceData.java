@@ -7,6 +7,8 @@ import java.util.List;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.function.ThrowingConsumer;
 
 /** Locates the official MCAP conformance files in {@code ../shared/data/mcap-conformance}. */
 final class ConformanceData {
@@ -14,13 +16,29 @@ final class ConformanceData {
     private ConformanceData() {
     }
 
+    private static Path location() {
+        String root = System.getProperty("robot.repo.root", System.getProperty("user.dir"));
+        return Path.of(root).resolve("../shared/data/mcap-conformance").normalize();
+    }
+
     /** The directory; skips the calling test (with the reason) when it is absent. */
     static Path directory() {
-        String root = System.getProperty("robot.repo.root", System.getProperty("user.dir"));
-        Path dir = Path.of(root).resolve("../shared/data/mcap-conformance").normalize();
+        Path dir = location();
         Assumptions.assumeTrue(Files.isDirectory(dir),
                 "MCAP conformance data not found at " + dir + " (expected ../shared/data/mcap-conformance)");
         return dir;
+    }
+
+    /**
+     * One dynamic test per case running {@code check}; without the data, a single test that is
+     * skipped with the reason (a factory that aborts would be reported as no test at all).
+     */
+    static Stream<DynamicTest> perCase(ThrowingConsumer<Path> check) throws IOException {
+        if (!Files.isDirectory(location())) {
+            return Stream.of(DynamicTest.dynamicTest("conformance data", () -> directory()));
+        }
+        return cases().stream().map(file -> DynamicTest.dynamicTest(file.getFileName().toString(),
+                () -> check.accept(file)));
     }
 
     /** Every {@code .mcap} file in the suite that has a {@code .json} expectation, sorted by path. */

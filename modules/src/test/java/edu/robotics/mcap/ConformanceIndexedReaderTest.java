@@ -25,8 +25,7 @@ class ConformanceIndexedReaderTest {
 
     @TestFactory
     Stream<DynamicTest> readerYieldsTheExpectedMessages() throws IOException {
-        return ConformanceData.cases().stream()
-                .map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> check(file)));
+        return ConformanceData.perCase(this::check);
     }
 
     private void check(Path file) throws IOException {

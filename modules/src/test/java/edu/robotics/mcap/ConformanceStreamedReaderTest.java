@@ -34,8 +34,7 @@ class ConformanceStreamedReaderTest {
 
     @TestFactory
     Stream<DynamicTest> streamedReaderMatchesEveryExpectation() throws IOException {
-        return ConformanceData.cases().stream()
-                .map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> check(file)));
+        return ConformanceData.perCase(this::check);
     }
 
     private void check(Path file) throws IOException {
