@@ -202,7 +202,7 @@ public final class FoxgloveLaserScan {
         } else if (n >= 2) {
             step = (end - start) / (n - 1);
         } else {
-            step = Math.toRadians(0.5); // one reading or none: no step can be derived; the LMS200's
+            step = Math.toRadians(0.5); // one reading or none: no step to derive; use the LMS200's 0.5 deg
         }
         if (!(step > 0) || !Double.isFinite(start)) {
             throw new MessageDecodeException(WHAT + ": angles must increase (start " + start + ", end " + end
