@@ -35,6 +35,7 @@ public final class BenchCommand implements Callable<Integer> {
     public static List<FigureSource> sources() {
         List<FigureSource> all = new ArrayList<>();
         all.add(new FrameworkFigures());
+        all.add(new McapFigures());
         return all;
     }
 
