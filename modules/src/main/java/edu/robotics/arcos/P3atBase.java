@@ -22,6 +22,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import java.util.concurrent.locks.ReentrantLock;
 import java.util.function.Consumer;
 import org.slf4j.Logger;
 
@@ -43,6 +44,8 @@ public final class P3atBase implements SharedDevice {
     public static final String DEVICE_NAME = "p3at";
 
     private static final Duration READ_SLICE = Duration.ofMillis(20);
+    // the longest systemActive()/systemStopping() wait for the link: well inside the 200 ms stop budget
+    private static final Duration CALLER_WAIT = Duration.ofMillis(80);
     private static final Duration FIRST_BACKOFF = Duration.ofMillis(250);
     private static final Duration HEALTH_PERIOD = Duration.ofSeconds(1);
     // start-up also gives up after this much real time, in case the device clock does not advance
@@ -55,14 +58,14 @@ public final class P3atBase implements SharedDevice {
     private final ByteLinks.Opener opener;
     private final P3atDrive drive;
     private final P3atDriver driver;
-    private final Object lock = new Object();
+    private final ReentrantLock lock = new ReentrantLock();
     private final List<Consumer<RobotStatus>> subscribers = new CopyOnWriteArrayList<>();
     private final CompletableFuture<Void> firstConnection = new CompletableFuture<>();
     private final long createdNanos;
 
-    // guarded by lock
+    // guarded by lock (link is also read without it, to close it)
     private final List<RobotStatus> toPublish = new ArrayList<>();
-    private ByteLink link;
+    private volatile ByteLink link;
     private String state = "connecting";
     private long reconnects;
     private boolean everOpened;
@@ -71,6 +74,7 @@ public final class P3atBase implements SharedDevice {
     private long lastHealthNanos = Long.MIN_VALUE;
 
     private volatile boolean stopping;
+    private volatile boolean activeRequested;
     private volatile RobotIdentity identity;
     private Workers.WorkerHandle worker;
 
@@ -135,8 +139,11 @@ public final class P3atBase implements SharedDevice {
 
     /** Whether a session is open now. */
     public boolean connected() {
-        synchronized (lock) {
+        lock.lock();
+        try {
             return driver.isOpen();
+        } finally {
+            lock.unlock();
         }
     }
 
@@ -147,9 +154,16 @@ public final class P3atBase implements SharedDevice {
 
     @Override
     public void systemActive() {
-        synchronized (lock) {
+        activeRequested = true;
+        if (!lockBounded()) {
+            log.warn("p3at: the link is busy; the link thread enables the motors");
+            return;
+        }
+        try {
             driver.systemActive(clock.nanos());
-            performOnCaller();
+            writeOnCaller(driver.drainActions());
+        } finally {
+            lock.unlock();
         }
     }
 
@@ -159,30 +173,52 @@ public final class P3atBase implements SharedDevice {
      */
     @Override
     public void systemStopping() {
-        synchronized (lock) {
-            if (stopping) {
-                return;
-            }
-            stopping = true;
-            driver.shutdown("system stopping", clock.nanos());
-            performOnCaller();
-            state = "stopped";
+        if (stopping) {
+            return;
         }
-        log.info("p3at: stop sequence sent");
+        stopping = true; // from here on the link thread writes nothing and does not reconnect
+        if (!lockBounded()) {
+            // the link thread is stuck in a write while holding the link: nothing can get through it
+            log.error("p3at: the link is blocked (a write did not finish within {} ms); closing it without the"
+                    + " stop sequence: the robot's watchdog stops it", CALLER_WAIT.toMillis());
+            closeLinkNow();
+            return;
+        }
+        try {
+            driver.shutdown("system stopping", clock.nanos());
+            boolean sent = writeOnCaller(driver.drainActions());
+            state = "stopped";
+            log.info(sent ? "p3at: stop sequence sent" : "p3at: stopped (no open connection)");
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    /** Takes the link lock, waiting at most {@link #CALLER_WAIT}; false if it could not. */
+    private boolean lockBounded() {
+        try {
+            return lock.tryLock(CALLER_WAIT.toMillis(), TimeUnit.MILLISECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        }
+    }
+
+    private void closeLinkNow() {
+        ByteLink l = link;
+        if (l != null) {
+            l.close();
+        }
     }
 
     /** Stops the robot if that has not happened yet (a failing module, a config error), then ends the link. */
     @Override
     public void close() {
         systemStopping();
+        // closing the link first also frees a link thread stuck in a read or write
+        closeLinkNow();
         if (worker != null) {
             worker.stop(Duration.ofSeconds(2));
-        }
-        synchronized (lock) {
-            if (link != null) {
-                link.close();
-                link = null;
-            }
         }
         postHealth(clock.nanos(), true);
     }
@@ -205,8 +241,11 @@ public final class P3atBase implements SharedDevice {
                 backoff = FIRST_BACKOFF;
             }
             Duration wait = lastFailurePermanent ? config.reconnectMax() : backoff;
-            synchronized (lock) {
+            lock.lock();
+            try {
                 state = "reconnecting in " + wait.toMillis() + " ms: " + lastFailure;
+            } finally {
+                lock.unlock();
             }
             postHealth(clock.nanos(), true);
             control.pause(wait);
@@ -236,9 +275,12 @@ public final class P3atBase implements SharedDevice {
                 failures.append(port.text()).append(": ").append(e.getMessage());
             }
         }
-        synchronized (lock) {
+        lock.lock();
+        try {
             lastFailure = "cannot open " + failures;
             lastFailurePermanent = false;
+        } finally {
+            lock.unlock();
         }
         log.warn("p3at: {}", lastFailure);
         return null;
@@ -251,7 +293,8 @@ public final class P3atBase implements SharedDevice {
         byte[] buf = new byte[512];
         try {
             l.discardInput();
-            synchronized (lock) {
+            lock.lock();
+            try {
                 if (stopping) {
                     return false;
                 }
@@ -261,15 +304,21 @@ public final class P3atBase implements SharedDevice {
                 if (perform(l)) {
                     return driver.sessionsOpened() > sessionsOpenedBefore;
                 }
+            } finally {
+                lock.unlock();
             }
             while (!stopping && !control.stopRequested()) {
                 int n = l.read(buf, 0, buf.length, READ_SLICE);
                 long now = clock.nanos();
                 DriveCommand command = drive.latest();
                 boolean healthy = context.controlLoop().healthy(now, config.loopStall());
-                synchronized (lock) {
+                lock.lock();
+                try {
                     if (stopping) {
                         break;
+                    }
+                    if (activeRequested && !driver.isSystemActive()) {
+                        driver.systemActive(now); // systemActive() could not get the link
                     }
                     if (n > 0) {
                         driver.received(buf, 0, n, now);
@@ -278,6 +327,8 @@ public final class P3atBase implements SharedDevice {
                     if (perform(l)) {
                         break;
                     }
+                } finally {
+                    lock.unlock();
                 }
                 // posts go out without the lock: a slow space listener must not delay systemStopping()
                 publish();
@@ -287,17 +338,26 @@ public final class P3atBase implements SharedDevice {
             publish();
         } catch (IOException e) {
             reason = e.getMessage();
-            synchronized (lock) {
+            if (!stopping) {
+                log.warn("p3at: link lost: {}", reason);
+            }
+            lock.lock();
+            try {
                 lastFailure = reason;
                 lastFailurePermanent = false;
+            } finally {
+                lock.unlock();
             }
         } finally {
-            synchronized (lock) {
+            lock.lock();
+            try {
                 driver.linkLost(reason, clock.nanos());
                 driver.drainActions();
                 link = null;
-                l.close();
+            } finally {
+                lock.unlock();
             }
+            l.close();
         }
         return driver.sessionsOpened() > sessionsOpenedBefore;
     }
@@ -321,30 +381,62 @@ public final class P3atBase implements SharedDevice {
         return drop;
     }
 
-    /** Carries out the driver's actions on a framework thread (activation, shutdown): writes only. */
-    private void performOnCaller() {
-        for (LinkAction a : driver.drainActions()) {
-            if (a instanceof LinkAction.Write w && link != null) {
-                try {
-                    link.write(w.bytes());
-                } catch (IOException e) {
-                    log.warn("p3at: could not write {} to {}: {}", CommandPacket.decode(w.bytes(), 0,
-                            w.bytes().length), link.description(), e.getMessage());
-                }
+    /**
+     * Writes the driver's packets from a framework thread (activation, shutdown) before returning,
+     * waiting at most {@link #CALLER_WAIT} for the link to take them: a link that does not is
+     * closed, so the caller is never held up. Disconnects are left to the link thread, which sees
+     * {@code stopping} and closes the link. Call with the lock held; returns whether bytes went out.
+     */
+    private boolean writeOnCaller(List<LinkAction> actions) {
+        ByteLink l = link;
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        for (LinkAction a : actions) {
+            if (a instanceof LinkAction.Write w) {
+                bytes.writeBytes(w.bytes());
             }
-            // a Disconnect is left to the link thread, which sees `stopping` and closes the link
         }
+        if (l == null || bytes.size() == 0) {
+            return false;
+        }
+        byte[] all = bytes.toByteArray();
+        CompletableFuture<Void> done = new CompletableFuture<>();
+        Thread writer = new Thread(() -> {
+            try {
+                l.write(all);
+                done.complete(null);
+            } catch (IOException | RuntimeException e) {
+                done.completeExceptionally(e);
+            }
+        }, "p3at-command-write");
+        writer.setDaemon(true);
+        writer.start();
+        try {
+            done.get(CALLER_WAIT.toMillis(), TimeUnit.MILLISECONDS);
+            return true;
+        } catch (TimeoutException e) {
+            log.error("p3at: {} did not take {} bytes within {} ms; closing it", l.description(), all.length,
+                    CALLER_WAIT.toMillis());
+            l.close();
+        } catch (ExecutionException e) {
+            log.warn("p3at: could not write to {}: {}", l.description(), e.getCause().getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        return false;
     }
 
     /** Posts pose and state and calls the subscribers for the SIPs decoded so far; call without the lock. */
     private void publish() {
         List<RobotStatus> batch;
-        synchronized (lock) {
+        lock.lock();
+        try {
             if (toPublish.isEmpty()) {
                 return;
             }
             batch = List.copyOf(toPublish);
             toPublish.clear();
+        } finally {
+            lock.unlock();
         }
         for (RobotStatus status : batch) {
             context.space().post(Pose2D.ROBOT_POSE, status.pose());
@@ -367,21 +459,29 @@ public final class P3atBase implements SharedDevice {
     }
 
     private String noRobotMessage() {
-        synchronized (lock) {
+        lock.lock();
+        try {
             return "no P3AT answered within " + config.connectTimeout().toMillis() / 1000.0 + " s (p3at.connect_timeout_s)"
                     + " on " + config.ports() + (lastFailure.isEmpty() ? "" : ": " + lastFailure);
+        } finally {
+            lock.unlock();
         }
     }
 
     private void postHealth(long now, boolean force) {
         DeviceHealth h;
-        synchronized (lock) {
+        if (!lockBounded()) {
+            return; // the link is busy; health follows on the next period
+        }
+        try {
             if (!force && lastHealthNanos != Long.MIN_VALUE && now - lastHealthNanos < HEALTH_PERIOD.toNanos()) {
                 return;
             }
             lastHealthNanos = now;
             h = new DeviceHealth(DEVICE_NAME, driver.isOpen(), state, driver.packets(), driver.badChecksums(),
                     driver.junkBytes(), reconnects, driver.lastSipNanos());
+        } finally {
+            lock.unlock();
         }
         context.space().post(DeviceHealth.key(DEVICE_NAME), h);
     }

@@ -284,6 +284,11 @@ public final class P3atDriver {
         return session != null && session.phase() == ArcosSession.Phase.OPEN;
     }
 
+    /** Whether {@link #systemActive} was called. */
+    public boolean isSystemActive() {
+        return systemActive;
+    }
+
     public boolean isShuttingDown() {
         return shuttingDown;
     }

@@ -4,6 +4,7 @@ import com.fazecast.jSerialComm.SerialPort;
 import com.fazecast.jSerialComm.SerialPortInvalidPortException;
 import java.io.IOException;
 import java.time.Duration;
+import java.util.concurrent.locks.LockSupport;
 
 /**
  * A {@link ByteLink} over a serial port through jSerialComm, 8N1, no flow control. Works with USB
@@ -12,6 +13,9 @@ import java.time.Duration;
  * {@link LinkLostException}.
  */
 public final class SerialLink implements ByteLink {
+    /** A write that makes no progress for this long fails. */
+    private static final long WRITE_STALL_NANOS = 1_000_000_000L;
+
     private final SerialPort port;
     private final String path;
     private volatile int baud;
@@ -66,12 +70,27 @@ public final class SerialLink implements ByteLink {
             throw new LinkLostException(description() + " is closed");
         }
         int done = 0;
+        long lastProgress = System.nanoTime();
         while (done < len) {
             int n = port.writeBytes(data, len - done, offset + done);
             if (n < 0) {
                 throw new LinkLostException(description() + ": write failed, device gone");
             }
+            if (n == 0) {
+                // jSerialComm returns 0 rather than blocking when the device takes nothing (a pty
+                // nobody reads, a wedged adapter): wait a little, and give up instead of spinning forever
+                if (closed) {
+                    throw new LinkLostException(description() + " is closed");
+                }
+                if (System.nanoTime() - lastProgress > WRITE_STALL_NANOS) {
+                    throw new LinkLostException(description() + ": write stalled: the device took no byte for "
+                            + WRITE_STALL_NANOS / 1_000_000 + " ms");
+                }
+                LockSupport.parkNanos(1_000_000L);
+                continue;
+            }
             done += n;
+            lastProgress = System.nanoTime();
         }
     }
 

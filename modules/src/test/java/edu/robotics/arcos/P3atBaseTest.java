@@ -2,6 +2,7 @@ package edu.robotics.arcos;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import edu.robotics.framework.Resource;
 import edu.robotics.framework.data.BaseState;
@@ -27,6 +28,10 @@ class P3atBaseTest {
     private final FakeP3at robot = new FakeP3at();
     private final TestDeviceContext context = new TestDeviceContext();
     private final List<String> written = new CopyOnWriteArrayList<>();
+    private final java.util.concurrent.atomic.AtomicInteger writesBlocked = new java.util.concurrent.atomic.AtomicInteger();
+    private final java.util.concurrent.CountDownLatch closedLatch = new java.util.concurrent.CountDownLatch(1);
+    private volatile boolean blockWrites;
+    private volatile boolean linkClosed;
     private FakeRobotServer server;
     private P3atBase base;
 
@@ -50,7 +55,7 @@ class P3atBaseTest {
         }
     }
 
-    /** Opens real links, recording every packet written as "thread: COMMAND". */
+    /** Opens real links, recording every command written ("VEL 200"). */
     private ByteLinks.Opener recordingOpener() {
         return (port, baud) -> new RecordingLink(ByteLinks.open(port, baud));
     }
@@ -94,7 +99,7 @@ class P3atBaseTest {
     }
 
     @Test
-    void systemStoppingWritesStopEnableZeroCloseFromTheCallingThreadBeforeReturning() throws Exception {
+    void systemStoppingHasWrittenStopEnableZeroCloseWhenItReturns() throws Exception {
         openOnServer();
         base.systemActive();
         await(() -> {
@@ -103,8 +108,8 @@ class P3atBaseTest {
         }, "the robot drives");
         written.clear();
         base.systemStopping();
-        String me = Thread.currentThread().getName();
-        assertThat(written).containsExactly(me + ": STOP", me + ": ENABLE 0", me + ": CLOSE 1");
+        // already on the wire when the call returns, not left for the link thread
+        assertThat(written).containsExactly("STOP", "ENABLE 0", "CLOSE 1");
         await(() -> robot(r -> r.closes == 1 && r.velMmS == 0 && !r.motorsEnabled), "the robot is stopped and closed");
     }
 
@@ -114,9 +119,18 @@ class P3atBaseTest {
         base.systemActive();
         written.clear();
         base.close();
-        assertThat(written.stream().map(w -> w.substring(w.indexOf(": ") + 2)))
-                .containsExactly("STOP", "ENABLE 0", "CLOSE 1");
+        assertThat(written).containsExactly("STOP", "ENABLE 0", "CLOSE 1");
         base = null;
+    }
+
+    @Test
+    void systemStoppingDoesNotHangOnALinkThatTakesNoBytes() throws Exception {
+        openOnServer();
+        base.systemActive();
+        blockWrites = true; // e.g. a wedged USB adapter: every write blocks until the port is closed
+        await(() -> writesBlocked.get() > 0, "the link thread is stuck in a write");
+        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> base.systemStopping());
+        assertThat(linkClosed).isTrue();
     }
 
     @Test
@@ -180,7 +194,7 @@ class P3atBaseTest {
                 .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("p3at.port (test.conf:1)");
     }
 
-    /** A link wrapper that records each packet written with the writing thread's name. */
+    /** A link wrapper that records each command written, and can be made to block every write until closed. */
     private final class RecordingLink implements ByteLink {
         private final ByteLink inner;
 
@@ -195,10 +209,18 @@ class P3atBaseTest {
 
         @Override
         public void write(byte[] data, int offset, int len) throws IOException {
-            inner.write(data, offset, len);
-            if (len >= 6 && ArcosFrame.isIntact(data, offset, len)) {
-                written.add(Thread.currentThread().getName() + ": " + CommandPacket.decode(data, offset, len));
+            if (blockWrites) {
+                writesBlocked.incrementAndGet();
+                try {
+                    closedLatch.await();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                throw new edu.robotics.io.LinkLostException("closed while writing");
             }
+            inner.write(data, offset, len);
+            PacketReader split = new PacketReader((b, o, l) -> written.add(CommandPacket.decode(b, o, l).toString()));
+            split.feed(data, offset, len);
         }
 
         @Override
@@ -228,6 +250,8 @@ class P3atBaseTest {
 
         @Override
         public void close() {
+            linkClosed = true;
+            closedLatch.countDown();
             inner.close();
         }
     }
