@@ -92,6 +92,7 @@ public final class ArcosSession {
     private long staleSessionsClosed;
     private long packetsWhileDraining;
     private String endReason;
+    private long lastBadChecksumLog = Long.MIN_VALUE;
 
     /**
      * @param settings timing and options
@@ -102,10 +103,18 @@ public final class ArcosSession {
         this.settings = settings;
         this.events = events;
         this.linkName = linkName;
-        this.reader = new PacketReader(this::dispatch,
-                (id, len) -> LOG.warn("{}: bad packet, bad checksum (packet type 0x{}, {} bytes); resynchronising",
-                        linkName, Integer.toHexString(id), len),
-                settings.interByteTimeout().toNanos());
+        this.reader = new PacketReader(this::dispatch, this::badChecksum, settings.interByteTimeout().toNanos());
+    }
+
+    private void badChecksum(int id, int length) {
+        // a noisy USB link can corrupt many packets a second: warn at most once a second
+        if (lastBadChecksumLog == Long.MIN_VALUE || now - lastBadChecksumLog >= 1_000_000_000L) {
+            LOG.warn("{}: bad packet, bad checksum (packet type 0x{}, {} bytes; {} so far); resynchronising",
+                    linkName, Integer.toHexString(id), length, reader.badChecksums());
+            lastBadChecksumLog = now;
+        } else {
+            LOG.debug("{}: bad checksum, packet type 0x{}", linkName, Integer.toHexString(id));
+        }
     }
 
     /** Begins the handshake. */
