@@ -10,11 +10,15 @@ import edu.robotics.framework.Parameters;
 import edu.robotics.framework.SensorSchedule;
 import edu.robotics.framework.Space;
 import edu.robotics.framework.data.ModuleHealth;
+import edu.robotics.framework.runtime.injection.InjectionConfig;
+import edu.robotics.framework.runtime.injection.InjectionServer;
+import edu.robotics.framework.runtime.injection.InjectionSetupException;
 import edu.robotics.framework.runtime.params.ModuleParameters;
 import edu.robotics.framework.runtime.params.ParameterTable;
 import edu.robotics.framework.runtime.schedule.Scheduler;
 import edu.robotics.framework.runtime.schedule.Strand;
 import edu.robotics.framework.task.SensingRequest;
+import java.net.InetSocketAddress;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -59,6 +63,8 @@ public final class RobotSystem implements AutoCloseable {
     private final CountDownLatch stopped = new CountDownLatch(1);
     private volatile Phase phase = Phase.NEW;
     private Thread shutdownHook;
+    /** The network injection server, or null when {@code injection.port} is unset. */
+    private volatile InjectionServer injection;
 
     public RobotSystem(SystemPlan plan, Scheduler scheduler) {
         this.plan = plan;
@@ -152,6 +158,8 @@ public final class RobotSystem implements AutoCloseable {
         long t0 = scheduler.clock().nanos();
         List<ModuleHost> configured = new ArrayList<>();
         try {
+            // before any module is configured: a misconfigured server refuses start-up with nothing moved
+            injection = openInjectionServer();
             for (ModuleHost h : hosts) {
                 configure(h);
                 configured.add(h);
@@ -168,8 +176,28 @@ public final class RobotSystem implements AutoCloseable {
         control.start();
         status.start();
         phase = Phase.RUNNING;
+        if (injection != null) {
+            injection.start();
+        }
         LOG.info("system from {} active: {} modules in {} ms", plan.source(), hosts.size(),
                 (scheduler.clock().nanos() - t0) / 1_000_000);
+    }
+
+    private InjectionServer openInjectionServer() throws StartupException {
+        InjectionConfig config = InjectionConfig.from(new ModuleParameters(null, parameters));
+        if (!config.enabled()) {
+            return null;
+        }
+        if (scheduler.isManual()) {
+            throw new StartupException("injection.port is set (" + config.portOrigin() + ") but this system runs on a"
+                    + " manual scheduler: the injection server needs real threads", null);
+        }
+        try {
+            return InjectionServer.open(config, this, plan.finder().apiLoader(),
+                    new WorkerSet("injection", scheduler, LoggerFactory.getLogger("robot.injection")));
+        } catch (InjectionSetupException e) {
+            throw new StartupException(e.getMessage(), e);
+        }
     }
 
     private void configure(ModuleHost h) throws StartupException {
@@ -219,6 +247,9 @@ public final class RobotSystem implements AutoCloseable {
     private void abort(List<ModuleHost> configured) {
         Duration bound = settings.shutdownBound();
         devices.systemStopping();
+        if (injection != null) {
+            injection.stop(bound);
+        }
         List<ModuleHost> reverse = new ArrayList<>(hosts);
         Collections.reverse(reverse);
         for (ModuleHost h : reverse) {
@@ -232,6 +263,9 @@ public final class RobotSystem implements AutoCloseable {
             }
         }
         devices.closeAll(bound);
+        if (injection != null) {
+            injection.close();
+        }
         scheduler.close();
         plan.finder().close();
         phase = Phase.STOPPED;
@@ -261,6 +295,10 @@ public final class RobotSystem implements AutoCloseable {
         devices.systemStopping();
         control.stop();
         status.stop();
+        if (injection != null) {
+            // no module changes while shutting down; one in progress has finished (they hold this monitor)
+            injection.stop(remaining(start, budget, 4));
+        }
         try {
             executorHost.lifecycle("interruptAll", () -> ((ITaskExecutor) executorHost.module())
                     .interruptAll("shutdown"), remaining(start, budget, 4));
@@ -281,6 +319,9 @@ public final class RobotSystem implements AutoCloseable {
             close(h, remaining(start, budget, 2));
         }
         devices.closeAll(remaining(start, budget, 2));
+        if (injection != null) {
+            injection.close();
+        }
         scheduler.close();
         plan.finder().close();
         phase = Phase.STOPPED;
@@ -564,6 +605,12 @@ public final class RobotSystem implements AutoCloseable {
 
     public boolean isRunning() {
         return phase == Phase.RUNNING;
+    }
+
+    /** Where the injection server listens (the actual port when {@code injection.port=0}), if it runs. */
+    public Optional<InetSocketAddress> injectionAddress() {
+        InjectionServer s = injection;
+        return s == null ? Optional.empty() : Optional.of(s.address());
     }
 
     /** Snapshots of every module, in start order. */

@@ -49,6 +49,7 @@ public final class SystemAssembler {
             addPluginDirectory(config, finder, errors);
             List<ModuleSpec> modules = resolveModules(config, finder, errors);
             ParameterTable table = resolveParameters(config.name(), config.parameters(), modules, errors);
+            table = InjectionSettings.check(config, table, errors);
             if (!errors.isEmpty()) {
                 throw new InvalidConfigurationException(errors);
             }

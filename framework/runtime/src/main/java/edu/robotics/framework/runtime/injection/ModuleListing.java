@@ -1,0 +1,83 @@
+package edu.robotics.framework.runtime.injection;
+
+import edu.robotics.framework.ModuleState;
+import edu.robotics.framework.runtime.ModuleType;
+import edu.robotics.framework.runtime.ModuleView;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * Module snapshots in a reply header: {@code modules=N}, then for each module {@code I} (from 1)
+ * the fields {@code module.I.name}, {@code .type}, {@code .class}, {@code .state}, {@code .rate_hz},
+ * {@code .callbacks}, {@code .failures}, {@code .restarts}, {@code .last_error} and {@code .origin}.
+ */
+public final class ModuleListing {
+    private ModuleListing() {
+    }
+
+    /** Appends {@code modules} to a reply. */
+    public static Header.Builder write(Header.Builder b, List<ModuleView> modules) {
+        b.add("modules", modules.size());
+        int i = 1;
+        for (ModuleView m : modules) {
+            String p = "module." + i++ + ".";
+            b.add(p + "name", m.name());
+            b.add(p + "type", m.type().configName());
+            b.add(p + "class", m.className());
+            b.add(p + "state", m.state().name());
+            b.add(p + "rate_hz", String.format(Locale.ROOT, "%.3f", m.rateHz()));
+            b.add(p + "callbacks", m.callbacks());
+            b.add(p + "failures", m.failures());
+            b.add(p + "restarts", m.restarts());
+            b.add(p + "last_error", m.lastError());
+            b.add(p + "origin", m.origin());
+        }
+        return b;
+    }
+
+    /** Reads the modules of a reply. */
+    public static List<ModuleView> read(Header h) throws ProtocolException {
+        int n = (int) number(h, "modules");
+        List<ModuleView> out = new ArrayList<>(n);
+        for (int i = 1; i <= n; i++) {
+            String p = "module." + i + ".";
+            String typeName = text(h, p + "type");
+            ModuleType type = ModuleType.byConfigName(typeName).orElseThrow(() ->
+                    new ProtocolException(ErrorCode.BAD_HEADER, "unknown module type " + typeName + " in the reply"));
+            ModuleState state;
+            try {
+                state = ModuleState.valueOf(text(h, p + "state"));
+            } catch (IllegalArgumentException e) {
+                throw new ProtocolException(ErrorCode.BAD_HEADER, "unknown module state in the reply: " + e.getMessage());
+            }
+            double rate;
+            try {
+                rate = Double.parseDouble(text(h, p + "rate_hz"));
+            } catch (NumberFormatException e) {
+                throw new ProtocolException(ErrorCode.BAD_HEADER, p + "rate_hz is not a number");
+            }
+            out.add(new ModuleView(text(h, p + "name"), type, text(h, p + "class"), state, rate,
+                    number(h, p + "callbacks"), number(h, p + "failures"), number(h, p + "restarts"),
+                    text(h, p + "last_error"), text(h, p + "origin")));
+        }
+        return out;
+    }
+
+    private static String text(Header h, String key) throws ProtocolException {
+        return h.first(key).orElseThrow(() -> new ProtocolException(ErrorCode.BAD_HEADER, "the reply lacks " + key));
+    }
+
+    private static long number(Header h, String key) throws ProtocolException {
+        String t = text(h, key);
+        try {
+            long v = Long.parseLong(t);
+            if (v < 0) {
+                throw new NumberFormatException();
+            }
+            return v;
+        } catch (NumberFormatException e) {
+            throw new ProtocolException(ErrorCode.BAD_HEADER, key + "=" + t + " is not a count");
+        }
+    }
+}

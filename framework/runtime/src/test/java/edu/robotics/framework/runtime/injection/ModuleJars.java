@@ -1,0 +1,113 @@
+package edu.robotics.framework.runtime.injection;
+
+import edu.robotics.framework.runtime.loading.TestJars;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+
+/**
+ * Module jars for the injection tests, compiled from the sources below inside the test run (no
+ * committed binaries) and built once per test JVM.
+ */
+final class ModuleJars {
+    private static final Map<String, byte[]> BUILT = new ConcurrentHashMap<>();
+    private static Path workDir;
+
+    private ModuleJars() {
+    }
+
+    /** A passive sensor posting {@code injected/ticks} (a counter) and {@code injected/label} (its label + version). */
+    static byte[] tickSensor(String version) {
+        return build("tick-" + version, Map.of("injected.TickSensor", """
+                package injected;
+                import edu.robotics.framework.*;
+                public class TickSensor implements ISensor {
+                    public static final Key<Long> TICKS = Key.of("injected/ticks", Long.class);
+                    public static final Key<String> LABEL = Key.of("injected/label", String.class);
+                    private ModuleContext context;
+                    private long ticks;
+                    public void declareParameters(ParameterDeclarations p) {
+                        p.realAbove("rate_hz", 50, 0, 1000, "how often to tick, Hz");
+                        p.string("label", "tick", "a word posted with every tick");
+                    }
+                    public void configure(ModuleContext c) { context = c; }
+                    public SensorSchedule schedule() { return SensorSchedule.atRate(context.parameters().real("rate_hz")); }
+                    public void sense() {
+                        context.space().post(TICKS, ++ticks);
+                        context.space().post(LABEL, context.parameters().string("label") + " VERSION");
+                    }
+                }
+                """.replace("VERSION", version)));
+    }
+
+    /** An adviser that proposes nothing and posts how often it was asked, under {@code injected/advice}. */
+    static byte[] countingAdviser() {
+        return build("adviser", Map.of("injected.CountingAdviser", """
+                package injected;
+                import edu.robotics.framework.*;
+                import edu.robotics.framework.task.Plan;
+                public class CountingAdviser implements IAdviser {
+                    public static final Key<Long> ADVICE = Key.of("injected/advice", Long.class);
+                    private ModuleContext context;
+                    private long calls;
+                    public void configure(ModuleContext c) { context = c; }
+                    public Plan advise(AdviserContext ctx) {
+                        context.space().post(ADVICE, ++calls);
+                        return Plan.none();
+                    }
+                }
+                """));
+    }
+
+    /** A sensor whose configure() throws. */
+    static byte[] failsToConfigure() {
+        return build("configure-throws", Map.of("injected.ConfigureThrows", """
+                package injected;
+                import edu.robotics.framework.*;
+                public class ConfigureThrows implements ISensor {
+                    public void configure(ModuleContext c) { throw new IllegalStateException("no gizmo on /dev/ttyUSB7"); }
+                    public SensorSchedule schedule() { return SensorSchedule.atRate(1); }
+                    public void sense() { }
+                }
+                """));
+    }
+
+    /** A sensor whose activate() throws. */
+    static byte[] failsToActivate() {
+        return build("activate-throws", Map.of("injected.ActivateThrows", """
+                package injected;
+                import edu.robotics.framework.*;
+                public class ActivateThrows implements ISensor {
+                    public void configure(ModuleContext c) { }
+                    public void activate() { throw new IllegalStateException("gizmo did not answer"); }
+                    public SensorSchedule schedule() { return SensorSchedule.atRate(1); }
+                    public void sense() { }
+                }
+                """));
+    }
+
+    /** A jar whose only class is no module. */
+    static byte[] notAModule() {
+        return build("plain", Map.of("injected.Plain", """
+                package injected;
+                public class Plain { }
+                """));
+    }
+
+    private static synchronized byte[] build(String name, Map<String, String> sources) {
+        return BUILT.computeIfAbsent(name, n -> {
+            try {
+                if (workDir == null) {
+                    // under Maven's target/, so a clean removes it
+                    workDir = Files.createDirectories(Path.of("target", "injection-test-jars"));
+                }
+                return TestJars.build(Files.createTempDirectory(workDir, n), null, sources);
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        });
+    }
+}
