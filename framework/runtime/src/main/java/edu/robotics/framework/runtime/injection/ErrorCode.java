@@ -9,7 +9,7 @@ import java.util.Optional;
  * request. docs/injection.md lists when each is sent.
  */
 public enum ErrorCode {
-    /** A frame's length prefix is zero or above {@link Frames#MAX_HEADER_BYTES}. */
+    /** A frame's length prefix is zero or above {@link Frames#MAX_REQUEST_HEADER_BYTES}. */
     BAD_FRAME("bad_frame", true),
     /** A header is not strict UTF-8 {@code key=value} lines. */
     BAD_HEADER("bad_header", true),

@@ -13,8 +13,10 @@ import java.net.SocketTimeoutException;
  * so a peer that trickles one byte at a time cannot hold a connection open past it.
  */
 public final class Frames {
-    /** The largest header accepted, bytes. */
-    public static final int MAX_HEADER_BYTES = 64 * 1024;
+    /** The largest request header a server reads, bytes: requests are small, and this bounds what a stranger can send. */
+    public static final int MAX_REQUEST_HEADER_BYTES = 64 * 1024;
+    /** The largest reply header a client reads, bytes (a module list of a big system). */
+    public static final int MAX_REPLY_HEADER_BYTES = 1024 * 1024;
 
     private Frames() {
     }
@@ -22,8 +24,8 @@ public final class Frames {
     /** Writes one header frame and flushes. */
     public static void write(OutputStream out, Header header) throws IOException {
         byte[] body = header.encode();
-        if (body.length == 0 || body.length > MAX_HEADER_BYTES) {
-            throw new IllegalArgumentException("a header must be 1.." + MAX_HEADER_BYTES + " bytes, not " + body.length);
+        if (body.length == 0 || body.length > MAX_REPLY_HEADER_BYTES) {
+            throw new IllegalArgumentException("a header must be 1.." + MAX_REPLY_HEADER_BYTES + " bytes, not " + body.length);
         }
         int n = body.length;
         out.write(new byte[] {(byte) (n >>> 24), (byte) (n >>> 16), (byte) (n >>> 8), (byte) n});
@@ -35,10 +37,13 @@ public final class Frames {
     public static final class Reader {
         private final Socket socket;
         private final InputStream in;
+        private final int maxHeaderBytes;
 
-        public Reader(Socket socket) throws IOException {
+        /** @param maxHeaderBytes a longer frame is refused with {@link ErrorCode#BAD_FRAME} before it is read */
+        public Reader(Socket socket, int maxHeaderBytes) throws IOException {
             this.socket = socket;
             this.in = socket.getInputStream();
+            this.maxHeaderBytes = maxHeaderBytes;
         }
 
         /**
@@ -56,8 +61,8 @@ public final class Frames {
                 throw new ProtocolException(ErrorCode.TRUNCATED, "the connection ended inside a frame's length");
             }
             long n = ((prefix[0] & 0xFFL) << 24) | ((prefix[1] & 0xFFL) << 16) | ((prefix[2] & 0xFFL) << 8) | (prefix[3] & 0xFFL);
-            if (n == 0 || n > MAX_HEADER_BYTES) {
-                throw new ProtocolException(ErrorCode.BAD_FRAME, "frame length " + n + " is outside 1.." + MAX_HEADER_BYTES
+            if (n == 0 || n > maxHeaderBytes) {
+                throw new ProtocolException(ErrorCode.BAD_FRAME, "frame length " + n + " is outside 1.." + maxHeaderBytes
                         + ": this does not look like the injection protocol (4-byte big-endian length, then key=value lines)");
             }
             byte[] text = new byte[(int) n];

@@ -25,7 +25,7 @@ public final class InjectionClient implements AutoCloseable {
 
     private InjectionClient(Socket socket, Duration replyTimeout) throws IOException {
         this.socket = socket;
-        this.reader = new Frames.Reader(socket);
+        this.reader = new Frames.Reader(socket, Frames.MAX_REPLY_HEADER_BYTES);
         this.out = new BufferedOutputStream(socket.getOutputStream(), 64 * 1024);
         this.replyTimeout = replyTimeout;
     }

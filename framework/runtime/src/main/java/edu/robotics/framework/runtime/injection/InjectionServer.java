@@ -56,6 +56,8 @@ public final class InjectionServer {
 
     private static final Logger LOG = LoggerFactory.getLogger("robot.injection");
     private static final Pattern CLASS_NAME = Pattern.compile("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*");
+    /** What an op may look like before it is echoed in a log line or a reply. */
+    private static final Pattern OP = Pattern.compile("[a-z_]{1,32}");
     private static final Pattern MODULE_NAME = Pattern.compile("[A-Za-z0-9_$.#-]{1,100}");
     private static final Set<String> HELLO_FIELDS = Set.of("op", "protocol", "token");
     private static final Set<String> LIST_FIELDS = Set.of("op");
@@ -279,7 +281,7 @@ public final class InjectionServer {
             String op = "hello";
             try {
                 socket.setTcpNoDelay(true);
-                reader = new Frames.Reader(socket);
+                reader = new Frames.Reader(socket, Frames.MAX_REQUEST_HEADER_BYTES);
                 out = new BufferedOutputStream(socket.getOutputStream());
                 if (!authenticate()) {
                     return;
@@ -291,18 +293,18 @@ public final class InjectionServer {
                         LOG.debug("{}: closed the connection", peer);
                         return;
                     }
-                    op = request.first("op").orElse("(no op)");
+                    op = request.first("op").map(o -> OP.matcher(o).matches() ? o : "(malformed op)").orElse("(no op)");
                     try {
                         Frames.write(out, dispatch(op, request));
                     } catch (ProtocolException e) {
-                        refuse(op, e);
+                        refuse(op, e, e.code().fatal());
                         if (e.code().fatal()) {
                             return;
                         }
                     }
                 }
             } catch (ProtocolException e) {
-                refuse(op, e);
+                refuse(op, e, true);
             } catch (IOException e) {
                 if (!stopping) {
                     LOG.info("{}: connection lost during {}: {}", peer, op, e.toString());
@@ -339,7 +341,7 @@ public final class InjectionServer {
                 }
             } catch (ProtocolException e) {
                 // before authentication nothing more is read from this peer, whatever the error
-                refuse("hello", e);
+                refuse("hello", e, true);
                 return false;
             }
             Frames.write(out, ok().add("server", "robot-injection").add("protocol", PROTOCOL)
@@ -356,6 +358,8 @@ public final class InjectionServer {
                 case "replace" -> replace(request);
                 case "hello" -> throw new ProtocolException(ErrorCode.BAD_REQUEST, "already authenticated");
                 case "(no op)" -> throw new ProtocolException(ErrorCode.BAD_REQUEST, "the request has no op=...");
+                case "(malformed op)" -> throw new ProtocolException(ErrorCode.BAD_REQUEST, "op= must be a lower-case"
+                        + " word: list, inject, remove or replace");
                 default -> throw new ProtocolException(ErrorCode.BAD_REQUEST, "unknown operation op=" + op
                         + ": expected list, inject, remove or replace");
             };
@@ -468,9 +472,9 @@ public final class InjectionServer {
             }
         }
 
-        private void refuse(String op, ProtocolException e) {
+        private void refuse(String op, ProtocolException e, boolean closing) {
             LOG.warn("{}: {} refused ({}): {}{}", peer, op, e.code().wire(), e.getMessage(),
-                    e.code().fatal() ? "; closing the connection" : "");
+                    closing ? "; closing the connection" : "");
             replyQuietly(error(e.code(), e.getMessage()));
         }
 

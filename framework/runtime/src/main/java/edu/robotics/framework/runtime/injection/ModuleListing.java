@@ -10,9 +10,12 @@ import java.util.Locale;
 /**
  * Module snapshots in a reply header: {@code modules=N}, then for each module {@code I} (from 1)
  * the fields {@code module.I.name}, {@code .type}, {@code .class}, {@code .state}, {@code .rate_hz},
- * {@code .callbacks}, {@code .failures}, {@code .restarts}, {@code .last_error} and {@code .origin}.
+ * {@code .callbacks}, {@code .failures}, {@code .restarts}, {@code .last_error} (at most 1000 characters) and
+ * {@code .origin}.
  */
 public final class ModuleListing {
+    /** A longer last error is cut here, so a listing stays well within a reply frame. */
+    static final int MAX_ERROR_CHARS = 1000;
     private ModuleListing() {
     }
 
@@ -30,10 +33,14 @@ public final class ModuleListing {
             b.add(p + "callbacks", m.callbacks());
             b.add(p + "failures", m.failures());
             b.add(p + "restarts", m.restarts());
-            b.add(p + "last_error", m.lastError());
+            b.add(p + "last_error", abbreviate(m.lastError()));
             b.add(p + "origin", m.origin());
         }
         return b;
+    }
+
+    private static String abbreviate(String s) {
+        return s.length() <= MAX_ERROR_CHARS ? s : s.substring(0, MAX_ERROR_CHARS) + "...";
     }
 
     /** Reads the modules of a reply. */

@@ -45,28 +45,35 @@ public final class SharedSecret {
     /**
      * Reads a token file: UTF-8 text, surrounding blanks and line ends stripped.
      *
-     * @throws IOException with a message naming the file: unreadable, too big, not text, or empty
+     * @throws IOException saying what is wrong (the caller names the file): unreadable, too big, not text, or empty
      */
     public static String readToken(Path file) throws IOException {
         if (!Files.isRegularFile(file)) {
-            throw new IOException(file + " is not a file" + (Files.exists(file) ? "" : " (it does not exist)"));
+            throw new IOException(Files.exists(file) ? "not a regular file" : "the file does not exist");
         }
         long size = Files.size(file);
         if (size > MAX_TOKEN_BYTES) {
-            throw new IOException(file + " is " + size + " bytes: a token file holds one token of at most "
+            throw new IOException("the file is " + size + " bytes: a token file holds one token of at most "
                     + MAX_TOKEN_BYTES + " bytes");
         }
-        byte[] bytes = Files.readAllBytes(file);
+        byte[] bytes;
+        try {
+            bytes = Files.readAllBytes(file);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new IOException("permission denied: this user cannot read the file", e);
+        } catch (IOException e) {
+            throw new IOException("cannot read the file: " + e, e);
+        }
         String text;
         try {
             text = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
                     .onUnmappableCharacter(CodingErrorAction.REPORT).decode(ByteBuffer.wrap(bytes)).toString();
         } catch (CharacterCodingException e) {
-            throw new IOException(file + " is not UTF-8 text");
+            throw new IOException("the file is not UTF-8 text");
         }
         String token = text.strip();
         if (token.isEmpty()) {
-            throw new IOException(file + " is empty: an empty token is refused (put a long random string in it,"
+            throw new IOException("the file is empty: an empty token is refused (put a long random string in it,"
                     + " e.g. head -c 32 /dev/urandom | base64 > " + file + ")");
         }
         return token;

@@ -129,6 +129,17 @@ class InjectionBadInputTest {
     }
 
     @Test
+    void aHeaderOverTheRequestLimitIsRefusedBeforeItIsRead() throws Exception {
+        int n = Frames.MAX_REQUEST_HEADER_BYTES + 1;
+        try (RawClient c = RawClient.connect(live.address())) {
+            // the length alone: the refusal cannot have waited for the announced bytes
+            c.send(new byte[] {(byte) (n >>> 24), (byte) (n >>> 16), (byte) (n >>> 8), (byte) n});
+            c.expectError(ErrorCode.BAD_FRAME, "frame length " + n + " is outside 1.." + Frames.MAX_REQUEST_HEADER_BYTES);
+            c.expectClosed();
+        }
+    }
+
+    @Test
     void aFrameThatIsNotKeyValueTextIsABadHeader() throws Exception {
         try (RawClient c = RawClient.connect(live.address())) {
             c.send(new byte[] {0, 0, 0, 6, (byte) 0xC3, 0x28, 'x', '=', 'y', '\n'});

@@ -26,7 +26,7 @@ final class RawClient implements AutoCloseable {
     private RawClient(Socket socket) throws IOException {
         this.socket = socket;
         this.out = socket.getOutputStream();
-        this.reader = new Frames.Reader(socket);
+        this.reader = new Frames.Reader(socket, Frames.MAX_REPLY_HEADER_BYTES);
     }
 
     static RawClient connect(InetSocketAddress address) throws IOException {

@@ -30,10 +30,9 @@ class SharedSecretTest {
     }
 
     @Test
-    void aMissingTokenFileIsRefusedNamingIt() {
+    void aMissingTokenFileIsRefused() {
         Path f = dir.resolve("absent");
-        assertThatThrownBy(() -> SharedSecret.readToken(f)).hasMessageContaining(f.toString())
-                .hasMessageContaining("does not exist");
+        assertThatThrownBy(() -> SharedSecret.readToken(f)).hasMessageContaining("does not exist");
     }
 
     @Test
