@@ -1,0 +1,202 @@
+"""Command line: ``python -m sim --world FILE [--lms200 ENDPOINT] [--p3at ENDPOINT] [options]``.
+
+Standard output carries only machine-readable lines, each flushed:
+
+    ENDPOINT <device> <uri>     one per device, with the actual port / symlink path
+    TRUTH <uri>                 one per truth sink (file:/abs/path or tcp://host:port)
+    READY                       every endpoint and sink is open; clients may connect
+
+Logs go to standard error. SIGINT/SIGTERM close everything (ptys, symlinks) and exit 0.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import random
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+from sim.devices.arcos.firmware import ArcosFirmware, ArcosSettings
+from sim.devices.base import DeviceFirmware
+from sim.devices.lms200.firmware import Lms200Firmware, Lms200Settings
+from sim.endpoints.base import Endpoint
+from sim.endpoints.pseudo_terminal import PtyEndpoint
+from sim.endpoints.serial_port import SerialPortEndpoint
+from sim.endpoints.spec import EndpointSpecError, parse_endpoint
+from sim.endpoints.tcp import TcpServerEndpoint
+from sim.physics.p3at_body import OdometryErrorModel
+from sim.runtime import BAUD_CHECK_MODES, DeviceBinding, Runtime
+from sim.sensors import WorldLaser, WorldSonar
+from sim.simulation import Simulation
+from sim.truth import TruthFile, TruthRecorder, TruthSink, TruthTcpServer
+from sim.world.loader import WorldFileError, load_world
+
+log = logging.getLogger("sim")
+
+
+def _build_lms200(sim: Simulation, a: argparse.Namespace, rng: random.Random) -> DeviceFirmware:
+    laser = WorldLaser(sim, noise_sigma=a.lms_noise_mm / 1000.0, max_range=a.lms_max_range,
+                       rng=random.Random(rng.getrandbits(64)))
+    return Lms200Firmware(laser, Lms200Settings(type_string=a.lms_type, address=a.lms_address,
+                                                boot_delay=a.lms_boot_delay))
+
+
+def _build_p3at(sim: Simulation, a: argparse.Namespace, rng: random.Random) -> DeviceFirmware:
+    sonar = WorldSonar(sim, noise_sigma=a.sonar_noise_mm / 1000.0, rng=random.Random(rng.getrandbits(64)))
+    return ArcosFirmware(sim, sonar, ArcosSettings(
+        subclass=a.p3at_subclass, name=a.p3at_name, baud=a.p3at_baud, watchdog=a.p3at_watchdog_ms / 1000.0,
+        sip_optional_fields=a.p3at_sip_format == "standard"))
+
+
+@dataclass(frozen=True)
+class DeviceOption:
+    """A device the command line can emulate. Add new devices (e.g. ``--hokuyo``) here."""
+
+    name: str
+    help: str
+    build: Callable[[Simulation, argparse.Namespace, random.Random], DeviceFirmware]
+    default_tcp_port: int | None
+
+
+DEVICE_OPTIONS: tuple[DeviceOption, ...] = (
+    DeviceOption("lms200", "SICK LMS200 laser endpoint", _build_lms200, Lms200Firmware.default_tcp_port),
+    DeviceOption("p3at", "Pioneer P3AT (ARCOS) endpoint; tcp://HOST alone uses port 8101", _build_p3at,
+                 ArcosFirmware.default_tcp_port),
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser."""
+    p = argparse.ArgumentParser(
+        prog="python -m sim",
+        description="Emulate a SICK LMS200 and a Pioneer P3AT on one simulated world.",
+        epilog="ENDPOINT is tcp://HOST:PORT (a server; port 0 picks a free port), pty:PATH (a pseudo-terminal "
+               "with a symlink at PATH) or a serial device path such as /dev/ttyUSB0. Stdout prints "
+               "'ENDPOINT <device> <uri>' and 'TRUTH <uri>' lines, then 'READY'. See sim/README.md.")
+    p.add_argument("--world", required=True, help="world file (see sim/README.md for the format)")
+    for d in DEVICE_OPTIONS:
+        p.add_argument(f"--{d.name}", metavar="ENDPOINT", help=d.help)
+    p.add_argument("--seed", type=int, help="random seed (default: random, printed in the log and truth)")
+    p.add_argument("--truth", action="append", default=[], metavar="DEST",
+                   help="ground truth as JSON lines: a file path or tcp://HOST:PORT (repeatable)")
+    p.add_argument("--truth-period-ms", type=float, default=100.0, help="truth state period (default 100)")
+    p.add_argument("--log-level", default="INFO", choices=["DEBUG", "INFO", "WARNING", "ERROR"])
+    p.add_argument("--physics-hz", type=float, default=200.0, help="physics step rate (default 200)")
+    p.add_argument("--pty-baud-check", choices=BAUD_CHECK_MODES, default="warn",
+                   help="on ptys, compare the host's port speed with the device baud: off, warn (default), "
+                        "strict (drop bytes while they differ, like a real mismatched link)")
+    g = p.add_argument_group("LMS200")
+    g.add_argument("--lms-noise-mm", type=float, default=5.0, help="range noise sigma, mm (default 5)")
+    g.add_argument("--lms-max-range", type=float, default=30.0,
+                   help="no echo beyond this range, m (default 30); values above the measuring mode's "
+                        "limit (8.183 m in the default mm mode) read as 'too far' codes")
+    g.add_argument("--lms-boot-delay", type=float, default=0.5,
+                   help="seconds from power-on (start, TCP reconnect, reset) to the 90h message (default 0.5)")
+    g.add_argument("--lms-address", type=int, default=0, help="LMS address 0..127 (default 0; replies use 80h+address)")
+    g.add_argument("--lms-type", default="LMS200;301063;V02.10 ", help="type string (3Ah reply and 90h message)")
+    g = p.add_argument_group("P3AT")
+    g.add_argument("--p3at-subclass", choices=["p3at", "p3at-sh"], default="p3at",
+                   help="SYNC2 subclass; sets the odometry unit (0.465 mm or 1 mm)")
+    g.add_argument("--p3at-name", default="P3AT", help="robot name in the SYNC2 reply (max 19 characters)")
+    g.add_argument("--p3at-baud", type=int, default=9600, help="host link baud rate (default 9600)")
+    g.add_argument("--p3at-watchdog-ms", type=float, default=2000.0, help="watchdog (default 2000)")
+    g.add_argument("--p3at-sip-format", choices=["standard", "minimal"], default="standard",
+                   help="minimal: SIPs end after DIGOUT, like an older ARCOS")
+    g.add_argument("--odom-scale-error", type=float, default=0.0, help="odometry distance error, fraction")
+    g.add_argument("--odom-drift-deg-per-m", type=float, default=0.0, help="odometry heading drift, deg per m")
+    g.add_argument("--odom-noise", type=float, default=0.0, help="random odometry error per step, fraction")
+    g.add_argument("--sonar-noise-mm", type=float, default=10.0, help="sonar range noise sigma, mm (default 10)")
+    return p
+
+
+def _make_endpoint(device: DeviceOption, text: str, firmware: DeviceFirmware) -> Endpoint:
+    spec = parse_endpoint(text, device.default_tcp_port)
+    if spec.kind == "tcp":
+        return TcpServerEndpoint(device.name, spec.host, spec.port)
+    if spec.kind == "pty":
+        return PtyEndpoint(device.name, spec.path)
+    return SerialPortEndpoint(device.name, spec.path, firmware.line_baud)
+
+
+def _make_truth_sink(text: str) -> TruthSink:
+    if text.startswith("tcp://"):
+        spec = parse_endpoint(text)
+        return TruthTcpServer(spec.host, spec.port)
+    return TruthFile(text)
+
+
+def _emit(line: str) -> None:
+    sys.stdout.write(line + "\n")
+    sys.stdout.flush()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the emulator; returns the process exit code."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=args.log_level, stream=sys.stderr,
+                        format="%(asctime)s.%(msecs)03d %(levelname)-7s %(name)s: %(message)s", datefmt="%H:%M:%S")
+    chosen = [d for d in DEVICE_OPTIONS if getattr(args, d.name) is not None]
+    if not chosen:
+        print("error: nothing to emulate: give " + " and/or ".join(f"--{d.name} ENDPOINT" for d in DEVICE_OPTIONS),
+              file=sys.stderr)
+        return 2
+    if args.physics_hz <= 0 or args.truth_period_ms <= 0:
+        print("error: --physics-hz and --truth-period-ms must be positive", file=sys.stderr)
+        return 2
+    seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little")
+    log.info("random seed %d", seed)
+    rng = random.Random(seed)
+    try:
+        world = load_world(args.world)
+        sim = Simulation(world, start_time=time.monotonic(), physics_dt=1.0 / args.physics_hz,
+                         odometry_errors=OdometryErrorModel(args.odom_scale_error, args.odom_drift_deg_per_m,
+                                                            args.odom_noise),
+                         rng=random.Random(rng.getrandbits(64)))
+    except (WorldFileError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    log.info("world '%s': %d objects", world.name, len(world.objects))
+
+    bindings: list[DeviceBinding] = []
+    sinks: list[TruthSink] = []
+    runtime: Runtime | None = None
+    try:
+        for d in chosen:
+            fw = d.build(sim, args, rng)
+            ep = _make_endpoint(d, getattr(args, d.name), fw)
+            bindings.append(DeviceBinding(fw, ep, args.pty_baud_check))
+        for b in bindings:
+            b.endpoint.open()
+        for t in args.truth:
+            sinks.append(_make_truth_sink(t))
+    except (EndpointSpecError, OSError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        for b in bindings:
+            b.endpoint.close()
+        for s in sinks:
+            s.close()
+        return 1
+
+    devices = {b.firmware.device_name: b.firmware for b in bindings}
+    truth = TruthRecorder(sim, devices, seed, sim.time, args.truth_period_ms / 1000.0)
+    runtime = Runtime(sim, bindings, truth, sinks)
+    signal.signal(signal.SIGINT, lambda *_: runtime.stop())
+    signal.signal(signal.SIGTERM, lambda *_: runtime.stop())
+    try:
+        runtime.start()
+        for b in bindings:
+            _emit(f"ENDPOINT {b.firmware.device_name} {b.endpoint.uri}")
+        for s in sinks:
+            _emit(f"TRUTH {s.uri}")
+        _emit("READY")
+        runtime.run()
+    except BrokenPipeError:
+        pass
+    finally:
+        runtime.close()
+        log.info("stopped")
+    return 0

@@ -1,0 +1,1 @@
+"""Pioneer P3AT ARCOS firmware emulation (arcos-protocol.md)."""

@@ -1,0 +1,1 @@
+"""SICK LMS200 firmware emulation (lms200-protocol.md)."""

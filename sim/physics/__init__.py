@@ -1,0 +1,1 @@
+"""Robot physics: kinematics, the P3AT body with collisions, bumpers and odometry."""

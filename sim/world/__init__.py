@@ -1,0 +1,1 @@
+"""The simulated world: static geometry, the world-file format and geometric queries."""
