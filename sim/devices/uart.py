@@ -98,8 +98,21 @@ class SerialTransmitter:
         return dropped
 
     def clear(self) -> None:
-        """Forget everything queued (power cycle or lost connection)."""
+        """Forget everything queued (lost connection)."""
         self._queue.clear()
+
+    def cut_power(self, now: float) -> None:
+        """Drop every byte not yet on the wire at ``now``; bytes already sent stay available to
+        ``pop_due`` (a reset must not swallow the 91h telegram that announced it)."""
+        kept: list[_Segment] = []
+        for seg in self._queue:
+            if not seg.data or now < seg.start:
+                continue
+            done = min(len(seg.data), math.floor((now - seg.start) * seg.baud / BITS_PER_BYTE + 1e-9))
+            seg.data = seg.data[:done]
+            if seg.released < len(seg.data):
+                kept.append(seg)
+        self._queue = kept
 
     def pop_due(self, now: float) -> list[TxChunk]:
         """Bytes whose transmission has completed by ``now``, in order (adjacent bytes at the

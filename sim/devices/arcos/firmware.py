@@ -116,7 +116,7 @@ class ArcosFirmware(DeviceFirmware):
 
     def power_on(self, now: float) -> None:
         """Controller reset: handshake state SYNC0, motors disabled and stopped, FLASH baud."""
-        self.tx.clear()
+        self.tx.cut_power(now)
         self.timers.clear()
         self.rx.reset()
         self._reset(now)

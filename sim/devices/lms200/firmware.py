@@ -144,7 +144,7 @@ class Lms200Firmware(DeviceFirmware):
     def power_on(self, now: float) -> None:
         """Power-on: 9600 Bd (unless 66h 01h made the baud permanent), monitoring mode 25h,
         default variant; the 90h message follows after ``boot_delay``."""
-        self.tx.clear()
+        self.tx.cut_power(now)
         self.timers.clear()
         self.rx.reset()
         self._reset_volatile(now)

@@ -74,8 +74,9 @@ ReceiverEvent = Telegram | CrcError | Discarded
 class HostTelegramReceiver:
     """Device-side parser. Skips junk until STX; accepts ``1 <= LEN <= 812``; on a CRC error it
     reports the error and resynchronises one byte after the STX (never skipping LEN bytes, so a
-    good telegram that starts inside a damaged one is still found); a gap of more than
-    ``max_gap`` seconds inside a telegram discards it (TL §4.3: 6 ms)."""
+    good telegram that starts inside a damaged one is still found). A gap of more than
+    ``max_gap`` seconds inside a telegram discards everything pending, as the LMS does (TL §4.3:
+    6 ms); a host that got no ACK retries, and the retry is then parsed from a clean buffer."""
 
     def __init__(self, max_gap: float = 0.006) -> None:
         self.max_gap = max_gap
