@@ -4,9 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from sim.devices.arcos.firmware import ArcosFirmware, ArcosSettings
-from sim.devices.arcos.packet import checksum
 from sim.sensors import WorldSonar
 from sim.simulation import Simulation
+from sim.tests.host_parsers import ArcosClientParser
 from sim.world.loader import parse_world
 
 EMPTY_ROOM = "robot 3 2.5 0\nwall 0 0 6 0\nwall 6 0 6 5\nwall 6 5 0 5\nwall 0 5 0 0\n"
@@ -35,8 +35,7 @@ class ArcosRig:
         self.fw.power_on(0.0)
         self.t = 0.0
         self.packets: list[RobotPacket] = []
-        self._buf = bytearray()
-        self.bad = 0
+        self._parser = ArcosClientParser()
 
     def send(self, hexbytes: str | bytes) -> None:
         data = bytes.fromhex(hexbytes) if isinstance(hexbytes, str) else hexbytes
@@ -86,23 +85,9 @@ class ArcosRig:
         self.exchange(open_cmd)
 
     def _collect(self) -> None:
-        for c in self.fw.take_output(self.t):
-            self._buf += c.data
-        b = self._buf
-        while len(b) >= 3:
-            if b[0] != 0xFA or b[1] != 0xFB:
-                del b[0]
-                continue
-            n = b[2]
-            if len(b) < n + 3:
-                break
-            pkt = bytes(b[:n + 3])
-            if checksum(pkt[3:-2]) == (pkt[-2] << 8 | pkt[-1]):
-                self.packets.append(RobotPacket(self.t, pkt))
-                del b[:n + 3]
-            else:
-                self.bad += 1
-                del b[0]
+        data = b"".join(c.data for c in self.fw.take_output(self.t))
+        for pkt in self._parser.feed(data):
+            self.packets.append(RobotPacket(self.t, pkt))
 
 
 def sip_fields(p: RobotPacket) -> dict:

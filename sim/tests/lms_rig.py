@@ -5,9 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from sim.devices.lms200.firmware import Lms200Firmware, Lms200Settings
-from sim.devices.lms200.telegram import crc16
 from sim.devices.uart import TxChunk
 from sim.tests.fakes import FixedLaser
+from sim.tests.host_parsers import LmsHostParser
 
 
 @dataclass
@@ -37,8 +37,8 @@ class LmsRig:
         self.fw.power_on(0.0)
         self.raw: list[tuple[float, TxChunk]] = []
         self.host: list[Received] = []
-        self._buf = bytearray()
-        self._buf_bauds: list[int] = []
+        self._parser = LmsHostParser()
+        self._bauds: list[int] = []            # baud of each byte the parser holds
         self.run_until(self.settings.boot_delay + 0.05)
         self.host.clear()
 
@@ -71,38 +71,9 @@ class LmsRig:
     def _collect(self, chunks: list[TxChunk]) -> None:
         for c in chunks:
             self.raw.append((self.t, c))
-            self._buf += c.data
-            self._buf_bauds += [c.baud] * len(c.data)
-        self._parse()
-
-    def _parse(self) -> None:
-        buf = self._buf
-        while buf:
-            b = buf[0]
-            if b != 0x02:
-                if b in (0x06, 0x15):
-                    self.host.append(Received("ACK" if b == 0x06 else "NAK", self.t, baud=self._buf_bauds[0]))
-                else:
-                    self.host.append(Received("JUNK", self.t, bytes((b,))))
-                self._drop(1)
-                continue
-            if len(buf) < 4:
-                return
-            n = buf[2] | buf[3] << 8
-            if not buf[1] & 0x80 or not 1 <= n <= 812:
-                self.host.append(Received("JUNK", self.t, bytes((b,))))
-                self._drop(1)
-                continue
-            if len(buf) < n + 6:
-                return
-            frame = bytes(buf[:n + 6])
-            if crc16(frame[:n + 4]) == frame[n + 4] | frame[n + 5] << 8:
-                self.host.append(Received("FRAME", self.t, frame, self._buf_bauds[0]))
-                self._drop(n + 6)
-            else:
-                self.host.append(Received("CRC_ERROR", self.t, bytes((b,))))
-                self._drop(1)
-
-    def _drop(self, n: int) -> None:
-        del self._buf[:n]
-        del self._buf_bauds[:n]
+            for i in range(0, len(c.data)):
+                self._bauds.append(c.baud)
+            for kind, data in self._parser.feed(c.data):
+                baud = self._bauds[0]
+                del self._bauds[:len(data)]
+                self.host.append(Received(kind, self.t, data if kind == "FRAME" else b"", baud))
