@@ -48,9 +48,10 @@ class DeviceBinding:
                 if self._baud_ok("host->device"):
                     self.firmware.receive(ev.data, now)
             elif isinstance(ev, Connected):
-                self.firmware.host_connected(now)
+                self.firmware.host_connected(now, self.endpoint.power_cycles_with_connection)
+                self.device_baud = self.firmware.line_baud
             elif isinstance(ev, Disconnected):
-                self.firmware.host_disconnected(now, self.endpoint.power_cycle_on_disconnect)
+                self.firmware.host_disconnected(now, self.endpoint.power_cycles_with_connection)
                 self.device_baud = self.firmware.line_baud
 
     def pump(self, now: float) -> None:

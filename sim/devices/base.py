@@ -66,19 +66,25 @@ class DeviceFirmware(ABC):
         times = [t for t in (self.timers.next_time(), self.tx.next_due()) if t is not None]
         return min(times) if times else None
 
-    def host_connected(self, now: float) -> None:
-        """A host opened the link (a TCP client connected; a pty's other end was opened)."""
-        self.advance(now)
-
-    def host_disconnected(self, now: float, power_cycle: bool) -> None:
-        """The host went away. With ``power_cycle`` (TCP), the device restarts from power-on so
-        the next client finds it as after a power cycle; otherwise (serial, pty) the device
-        carries on, as real hardware would."""
+    def host_connected(self, now: float, power_cycle: bool) -> None:
+        """A host opened the link (a TCP client connected; a pty's other end was opened). With
+        ``power_cycle`` (TCP) the device starts from power-on, as a laser that is powered with
+        its port would; a serial line or pty just carries on."""
         self.advance(now)
         if power_cycle:
-            self.tx.clear()
-            self.timers.clear()
-            self.power_on(now)
+            self._power_cycle(now)
+
+    def host_disconnected(self, now: float, power_cycle: bool) -> None:
+        """The host went away. With ``power_cycle`` (TCP) the device restarts from power-on (so a
+        robot stops at once); otherwise (serial, pty) it carries on, as real hardware would."""
+        self.advance(now)
+        if power_cycle:
+            self._power_cycle(now)
+
+    def _power_cycle(self, now: float) -> None:
+        self.tx.clear()
+        self.timers.clear()
+        self.power_on(now)
 
     def take_hangup_request(self) -> bool:
         """True once after the firmware ended a session in a way that closes a TCP connection."""

@@ -38,8 +38,9 @@ class Endpoint(ABC):
 
     #: "tcp", "pty" or "serial"
     kind: str = ""
-    #: whether losing the host power-cycles the device (TCP: yes, like MobileSim)
-    power_cycle_on_disconnect: bool = False
+    #: whether a connection is a power cycle of the device: it powers on when a client connects
+    #: and again when the client leaves (TCP: yes; serial and pty: no)
+    power_cycles_with_connection: bool = False
 
     def __init__(self, device: str) -> None:
         self.device = device

@@ -26,7 +26,7 @@ class PtyEndpoint(Endpoint):
     """Creates a pty and a symlink to its slave at ``path``."""
 
     kind = "pty"
-    power_cycle_on_disconnect = False
+    power_cycles_with_connection = False
 
     def __init__(self, device: str, path: str) -> None:
         super().__init__(device)

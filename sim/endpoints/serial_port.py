@@ -15,7 +15,7 @@ class SerialPortEndpoint(Endpoint):
     """pyserial port at ``path``."""
 
     kind = "serial"
-    power_cycle_on_disconnect = False
+    power_cycles_with_connection = False
 
     def __init__(self, device: str, path: str, baud: int) -> None:
         super().__init__(device)

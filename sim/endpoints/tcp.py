@@ -1,9 +1,10 @@
 """A TCP server endpoint: one client at a time, like a serial port.
 
 TCP has no baud rate; the firmware's transmitter still paces output at the emulated baud, so a
-client sees the same data rates and latencies as over the real serial link. When the client
-disconnects, the device power-cycles (the MobileSim convention) and the next client finds it in
-its power-on state. A second client while one is connected is refused (accepted and closed).
+client sees the same data rates and latencies as over the real serial link. A connection is a
+power cycle: the device powers on when a client connects (an LMS200 then sends its 90h message
+after the boot delay; the P3AT waits for SYNC0) and again when the client leaves, which stops
+the robot at once. A second client while one is connected is refused (accepted and closed).
 """
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ class TcpServerEndpoint(Endpoint):
     """Listens on HOST:PORT (port 0: any free port)."""
 
     kind = "tcp"
-    power_cycle_on_disconnect = True
+    power_cycles_with_connection = True
 
     def __init__(self, device: str, host: str, port: int) -> None:
         super().__init__(device)
