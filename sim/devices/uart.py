@@ -9,7 +9,7 @@ the bytes queued before it (the LMS200 answers a baud change at the old rate).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 BITS_PER_BYTE = 10   # start bit, 8 data bits, stop bit
 

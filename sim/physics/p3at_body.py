@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from sim.physics.kinematics import integrate_arc, wheel_speeds
 from sim.world.model import Pose2D, normalize_angle

@@ -4,7 +4,6 @@ These are the only tests that use the wall clock; their timeouts are generous, a
 use medians over many frames."""
 from __future__ import annotations
 
-import math
 import os
 import socket
 import statistics
@@ -213,3 +212,44 @@ def test_arcos_session_over_tcp_sips_motion_watchdog_reconnect_and_close(tmp_pat
         assert tail and tail[-1][1] == b"", "emulator did not close the connection after CLOSE"
         s.close()
     assert emu.exit_code == 0
+
+
+def test_arcos_over_a_pty_with_truth_over_tcp_and_the_robot_stops_when_the_port_closes(tmp_path):
+    import json
+    link = tmp_path / "ttyP3AT"
+    with EmulatorProcess("--world", WORLD, "--p3at", f"pty:{link}", "--truth", "tcp://127.0.0.1:0",
+                         "--truth-period-ms", "50") as emu:
+        host, port_no = emu.truth[0][len("tcp://"):].rsplit(":", 1)
+        truth = socket.create_connection((host, int(port_no)), timeout=5)
+        lines = truth.makefile("r", encoding="utf-8")
+        world = json.loads(lines.readline())
+        assert world["type"] == "world"
+        ieds = [o for o in world["world"]["objects"] if o["tag"] == "ied"]
+        assert ieds and all(0.2 <= o["diameter"] <= 0.4 for o in ieds)
+
+        port = serial.Serial(str(link), 9600, timeout=0.05)
+        parser = ArcosClientParser()
+        for i, pkt in enumerate(SYNC):
+            port.write(bytes.fromhex(pkt))
+            got, end = [], time.monotonic() + 2
+            while not got and time.monotonic() < end:
+                got = parser.feed(port.read(64))
+            assert got and got[0][3] == i
+        port.write(bytes.fromhex("FA FB 03 01 00 01"))                   # bare OPEN (p2os style)
+        port.write(bytes.fromhex("FA FB 06 04 3B 01 00 05 3B FA FB 06 0B 3B C8 00 D3 3B"))
+        end = time.monotonic() + 3
+        state = None
+        while time.monotonic() < end:
+            state = json.loads(lines.readline())
+            if state["velocity"]["v"] > 0.15:
+                break
+        assert state and state["velocity"]["v"] > 0.15 and state["devices"]["p3at"]["state"] == "open"
+        port.close()
+        end = time.monotonic() + 3
+        while time.monotonic() < end:
+            state = json.loads(lines.readline())
+            if state["velocity"]["v"] == 0.0:
+                break
+        assert state["velocity"]["v"] == 0.0 and state["devices"]["p3at"]["state"] == "open"
+        truth.close()
+    assert not os.path.lexists(link)

@@ -6,7 +6,6 @@ depends on the machine; the bound is the real-time requirement, not a tuned numb
 """
 from __future__ import annotations
 
-import math
 import time
 from pathlib import Path
 

@@ -31,7 +31,7 @@ from typing import Any, Callable
 from sim.devices.base import DeviceFirmware
 from sim.devices.lms200.scan import (DEFAULT_VARIANT, DISTANCE_MASKS, ROTATION_PERIOD, UNIT_MM,
                                      VALID_VARIANTS, Variant, b0_payload, count_word, encode_range, words)
-from sim.devices.lms200.status import (AVAILABILITY_REALTIME_INDICES, BAUD_CODES, CFG_AVAILABILITY,
+from sim.devices.lms200.status import (AVAILABILITY_REALTIME_INDICES, CFG_AVAILABILITY,
                                        CFG_MEASURING_MODE, CFG_UNIT, CONFIG_LENGTH, DEFAULT_CONFIG,
                                        StatusFields, firmware_version_of, status_block)
 from sim.devices.lms200.telegram import (ACK, NAK, CrcError, Discarded, HostTelegramReceiver, Telegram,
