@@ -70,7 +70,9 @@ class EmulatorProcess:
     def truth_records(self) -> list[dict]:
         path = next(t for t in self.truth if t.startswith("file:"))[len("file:"):]
         with open(path, encoding="utf-8") as f:
-            return [json.loads(line) for line in f if line.strip()]
+            text = f.read()
+        complete = text[: text.rfind("\n") + 1]          # the emulator may be writing the last line
+        return [json.loads(line) for line in complete.splitlines() if line.strip()]
 
     def stderr_text(self) -> str:
         return self.stderr_path.read_text() if self.stderr_path else ""

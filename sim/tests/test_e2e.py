@@ -142,7 +142,8 @@ def test_lms200_scan_rates_over_tcp_at_38400_and_500k():
     with EmulatorProcess("--world", WORLD, "--lms200", "tcp://127.0.0.1:0", "--lms-boot-delay", "0") as emu:
         s = socket.create_connection(emu.tcp("lms200"), timeout=5)
         s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        time.sleep(0.05)                                     # let the 90h (if any) arrive; not a sync point
+        power_on = [f for _, f in _lms_frames(_recv_for(s, 0.5))]   # a connection powers the LMS on
+        assert [f[4] for f in power_on] == [0x90]
         results = {}
         for baud_cmd, name in (("02 00 02 00 20 40 50 08", "38400"), ("02 00 02 00 20 48 58 08", "500k")):
             s.sendall(bytes.fromhex("02 00 02 00 20 25 35 08"))
@@ -199,8 +200,10 @@ def test_arcos_session_over_tcp_sips_motion_watchdog_reconnect_and_close(tmp_pat
         _recv_for(s, 1.0)
         s.close()
         t_drop = time.time()
-        time.sleep(0.3)          # wall-clock wait for the emulator to notice; the check is on truth records
-        after = [r for r in emu.truth_records() if r["type"] == "state" and r["wall_time"] > t_drop + 0.15]
+        after: list[dict] = []
+        deadline = time.monotonic() + 5
+        while not after and time.monotonic() < deadline:      # poll the truth file for later records
+            after = [r for r in emu.truth_records() if r["type"] == "state" and r["wall_time"] > t_drop + 0.15]
         assert after and after[-1]["velocity"]["v"] == 0.0 and after[-1]["devices"]["p3at"]["state"] == "expect SYNC0"
         # a new client finds the robot in its power-on state; CLOSE ends the TCP session
         s = socket.create_connection(addr, timeout=5)

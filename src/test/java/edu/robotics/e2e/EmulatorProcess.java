@@ -171,11 +171,16 @@ public final class EmulatorProcess implements AutoCloseable {
         .map(s -> Paths.get(s.substring("file:".length()))).findFirst();
   }
 
-  /** The lines of the ground-truth file written so far (JSON, one record per line). */
+  /**
+   * The complete lines of the ground-truth file written so far (JSON, one record per line); a last
+   * line the emulator is still writing is left out.
+   */
   public List<String> truthLines() {
     Path p = truthFile().orElseThrow(() -> new IllegalStateException("no --truth file requested"));
     try {
-      return Files.readAllLines(p, UTF_8);
+      String text = Files.readString(p, UTF_8);
+      String complete = text.substring(0, text.lastIndexOf('\n') + 1);
+      return complete.isEmpty() ? List.of() : List.of(complete.split("\n"));
     } catch (IOException e) {
       throw new UncheckedIOException(e);
     }
