@@ -134,7 +134,7 @@ def test_head_and_dhead_turn_to_headings(v):
     rig.run_for(1.5)
     assert math.degrees(rig.sim.body.odometry.theta) == pytest.approx(45, abs=0.6)
     f = sip_fields(sips(rig.take())[-1])
-    assert f["th"] == round(math.radians(45) / (2 * math.pi / 4096)) or abs(f["th"] - 512) <= 7
+    assert abs(f["th"] - 512) <= 7                              # 45 deg = 512 of 4096 units, +-0.6 deg
 
 
 def test_motion_is_ignored_until_the_motors_are_enabled():

@@ -190,11 +190,11 @@ def test_arcos_session_over_tcp_sips_motion_watchdog_reconnect_and_close(tmp_pat
         t_last = time.time()
         _recv_for(s, 3.0)
         recs = [r for r in emu.truth_records() if r["type"] == "state"]
-        moving = [r for r in recs if r["velocity"]["v"] > 0.1]
-        assert moving, "the robot never moved"
-        stop_after = min(r["wall_time"] for r in recs if r["wall_time"] > moving[-1]["wall_time"]) - t_last
-        assert 1.8 < stop_after < 2.6
-        assert recs[-1]["velocity"]["v"] == 0.0
+        assert [r for r in recs if r["velocity"]["v"] > 0.15], "the robot never moved"
+        tripped = [r for r in recs if r["devices"]["p3at"]["watchdog_trips"] >= 1]
+        assert tripped, "the watchdog never tripped"
+        assert 1.9 < tripped[0]["wall_time"] - t_last < 2.5
+        assert recs[-1]["velocity"]["v"] == 0.0 and recs[-1]["devices"]["p3at"]["state"] == "open"
         # drive again and drop the connection without CLOSE: the robot stops at once
         s.sendall(bytes.fromhex("FA FB 06 0B 3B C8 00 D3 3B"))
         _recv_for(s, 1.0)

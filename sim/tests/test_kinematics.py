@@ -42,7 +42,8 @@ def test_ramp_limits_acceleration_and_deceleration_separately():
 
 
 def test_wheel_speeds_use_the_p3at_effective_half_track():
-    # ARIA: omega = (R - L) / 2 * 0.0034 per mm/s -> VEL 200, RVEL -10 deg/s gives L/R 251/148 mm/s
+    # ARIA: omega = (R - L) / 2 * 0.0034 per mm/s; VEL 200, RVEL -10 deg/s -> L/R 251.3/148.7 mm/s
+    # (arcos spec §17: ARIA's validation run read 251/148)
     left, right = wheel_speeds(0.2, math.radians(-10), EFFECTIVE_HALF_TRACK_M)
     assert (round(left * 1000), round(right * 1000)) == (251, 149)
     assert right - left == pytest.approx(2 * math.radians(-10) / 3.4)

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from sim.devices.lms200.firmware import Lms200Settings
+from sim.devices.lms200.firmware import Lms200Firmware, Lms200Settings
 from sim.devices.lms200.scan import ROTATION_PERIOD
 from sim.devices.lms200.telegram import build_telegram
 from sim.tests.fakes import FixedLaser
@@ -119,9 +119,6 @@ def test_every_device_vector_is_produced_or_listed_with_a_reason():
 
 def test_power_on_message_at_9600_after_the_boot_delay_and_silence_before():
     v = load_vectors("lms200-telegrams.txt")
-    rig = LmsRig(settings=Lms200Settings(boot_delay=0.3))
-    # LmsRig ran past 0.35 s; rerun a fresh one to look at the boot itself
-    from sim.devices.lms200.firmware import Lms200Firmware
     fw = Lms200Firmware(FixedLaser(1.0), Lms200Settings(boot_delay=0.3))
     fw.power_on(0.0)
     fw.receive(hx("status"), 0.1)                       # ignored while booting
@@ -130,7 +127,7 @@ def test_power_on_message_at_9600_after_the_boot_delay_and_silence_before():
     out = b"".join(c.data for c in fw.take_output(0.35))
     assert out == v["lms_90_poweron_v0210"][0]
     assert fw.tx.baud == 9600 and fw.ignored_while_booting == 7
-    assert rig.fw.booted
+    assert fw.take_output(2.0) == []                    # the status request was not queued
 
 
 def test_bad_crc_gets_only_a_nak_and_the_next_intact_frame_is_answered():
