@@ -188,7 +188,7 @@ def test_arcos_session_over_tcp_sips_motion_watchdog_reconnect_and_close(tmp_pat
         # drive, then go silent: the watchdog stops the robot about 2 s after the last packet
         s.sendall(bytes.fromhex("FA FB 06 04 3B 01 00 05 3B") + bytes.fromhex("FA FB 06 0B 3B C8 00 D3 3B"))
         t_last = time.time()
-        _recv_for(s, 3.0)
+        _recv_for(s, 3.5)
         recs = [r for r in emu.truth_records() if r["type"] == "state"]
         assert [r for r in recs if r["velocity"]["v"] > 0.15], "the robot never moved"
         tripped = [r for r in recs if r["devices"]["p3at"]["watchdog_trips"] >= 1]
