@@ -1,0 +1,310 @@
+package edu.robotics.detect;
+
+import edu.robotics.framework.data.LaserRangeScanData;
+import java.util.Arrays;
+
+/**
+ * The preallocated per-scan state of the detector: the loaded scan (ranges in metres, validity,
+ * Cartesian points), the second-derivative image, the breakpoints, the segments with their verdicts,
+ * and the detected cylinders. {@link CylinderDetector#detect} overwrites it for every scan; arrays
+ * grow only when a scan has more readings than any before, so steady state allocates nothing.
+ *
+ * <p>Not thread-safe: one workspace per thread. Readers copy what they keep ({@link ScanFeatures}).
+ * Coordinates are in the laser frame: x forward, y left, angles counter-clockwise.
+ */
+public final class ScanWorkspace {
+    int n;
+    long scanCounter;
+    long acquisitionNanos;
+    double startAngleRad;
+    double angleStepRad;
+
+    double[] range = new double[0];
+    boolean[] valid = new boolean[0];
+    double[] x = new double[0];
+    double[] y = new double[0];
+    double[] secondDerivative = new double[0];
+    private int[] mmBuffer = new int[0];
+
+    private double[] cos = new double[0];
+    private double[] sin = new double[0];
+    private int tableCount = -1;
+    private double tableStart = Double.NaN;
+    private double tableStep = Double.NaN;
+
+    int[] breakpoints = new int[0];
+    int breakpointCount;
+
+    int[] segmentStart = new int[0];
+    int[] segmentEnd = new int[0];
+    SegmentVerdict[] verdict = new SegmentVerdict[0];
+    int segmentCount;
+
+    double[] objectX = new double[0];
+    double[] objectY = new double[0];
+    double[] objectRadius = new double[0];
+    double[] objectResidual = new double[0];
+    int[] objectSegment = new int[0];
+    int objectCount;
+
+    /** An empty workspace; the first scans size it. */
+    public ScanWorkspace() {
+    }
+
+    /** A workspace already sized for scans of up to {@code readings} readings. */
+    public ScanWorkspace(int readings) {
+        ensureCapacity(readings);
+    }
+
+    /**
+     * Loads a framework scan: ranges converted from mm to m; a reading is valid when its state is
+     * VALID and its range is positive and below the device's maximum range (the LMS200 codes
+     * start at the maximum).
+     */
+    public void load(LaserRangeScanData scan) {
+        int count = scan.count();
+        ensureCapacity(count);
+        scan.copyRangesMm(mmBuffer);
+        int max = scan.maxRangeMm();
+        for (int i = 0; i < count; i++) {
+            int mm = mmBuffer[i];
+            boolean ok = scan.isValid(i) && mm > 0 && (max <= 0 || mm < max);
+            valid[i] = ok;
+            range[i] = ok ? mm * 0.001 : Double.NaN;
+        }
+        finishLoad(count, scan.startAngleRad(), scan.angleStepRad(), scan.scanCounter(), scan.acquisitionNanos());
+    }
+
+    /**
+     * Loads ranges in metres. A reading is valid when {@code validMask} (may be {@code null}: all)
+     * says so and its range is finite, positive and below {@code maxRangeM}.
+     */
+    public void load(double[] rangesM, boolean[] validMask, int count, double startAngleRad, double angleStepRad,
+                     double maxRangeM) {
+        if (count > rangesM.length || (validMask != null && count > validMask.length)) {
+            throw new IllegalArgumentException("count " + count + " exceeds the arrays");
+        }
+        ensureCapacity(count);
+        for (int i = 0; i < count; i++) {
+            double r = rangesM[i];
+            boolean ok = (validMask == null || validMask[i]) && r > 0 && r < maxRangeM;
+            valid[i] = ok;
+            range[i] = ok ? r : Double.NaN;
+        }
+        finishLoad(count, startAngleRad, angleStepRad, 0, 0);
+    }
+
+    /** Sets the scan counter and acquisition time reported with the results (for {@code load(double[]...)}). */
+    public void stamp(long counter, long acquisitionTimeNanos) {
+        this.scanCounter = counter;
+        this.acquisitionNanos = acquisitionTimeNanos;
+    }
+
+    private void finishLoad(int count, double start, double step, long counter, long acquisition) {
+        if (!(step > 0) || !Double.isFinite(start)) {
+            throw new IllegalArgumentException("angle step must be positive and start finite");
+        }
+        n = count;
+        startAngleRad = start;
+        angleStepRad = step;
+        scanCounter = counter;
+        acquisitionNanos = acquisition;
+        if (count != tableCount || start != tableStart || step != tableStep) {
+            for (int i = 0; i < count; i++) {
+                double a = start + i * step;
+                cos[i] = Math.cos(a);
+                sin[i] = Math.sin(a);
+            }
+            tableCount = count;
+            tableStart = start;
+            tableStep = step;
+        }
+        for (int i = 0; i < count; i++) {
+            double r = valid[i] ? range[i] : 0;
+            x[i] = r * cos[i];
+            y[i] = r * sin[i];
+        }
+        breakpointCount = 0;
+        segmentCount = 0;
+        objectCount = 0;
+    }
+
+    private void ensureCapacity(int readings) {
+        if (readings <= range.length) {
+            return;
+        }
+        range = new double[readings];
+        valid = new boolean[readings];
+        x = new double[readings];
+        y = new double[readings];
+        secondDerivative = new double[readings];
+        mmBuffer = new int[readings];
+        cos = new double[readings];
+        sin = new double[readings];
+        tableCount = -1;
+        breakpoints = new int[readings];
+        // at most one segment per reading
+        segmentStart = new int[readings];
+        segmentEnd = new int[readings];
+        verdict = new SegmentVerdict[readings];
+        objectX = new double[readings];
+        objectY = new double[readings];
+        objectRadius = new double[readings];
+        objectResidual = new double[readings];
+        objectSegment = new int[readings];
+    }
+
+    /** Number of readings of the loaded scan. */
+    public int readingCount() {
+        return n;
+    }
+
+    public long scanCounter() {
+        return scanCounter;
+    }
+
+    public long acquisitionNanos() {
+        return acquisitionNanos;
+    }
+
+    public double startAngleRad() {
+        return startAngleRad;
+    }
+
+    public double angleStepRad() {
+        return angleStepRad;
+    }
+
+    /** Angle of reading {@code i}, rad. */
+    public double angleRad(int i) {
+        return startAngleRad + i * angleStepRad;
+    }
+
+    /** Whether reading {@code i} is valid (measured, positive, below the maximum range). */
+    public boolean isValid(int i) {
+        return valid[i];
+    }
+
+    /** Range of reading {@code i}, m, or NaN when invalid. */
+    public double rangeM(int i) {
+        return range[i];
+    }
+
+    /** Point of reading {@code i} in the laser frame, x, m (0 when invalid). */
+    public double pointXM(int i) {
+        return x[i];
+    }
+
+    /** Point of reading {@code i} in the laser frame, y, m (0 when invalid). */
+    public double pointYM(int i) {
+        return y[i];
+    }
+
+    /**
+     * The second derivative {@code r[i+1] + r[i-1] - 2 r[i]} (paper eq. 4) at reading {@code i}, m;
+     * NaN where any of the three readings is invalid, and at both ends of the scan.
+     */
+    public double secondDerivativeM(int i) {
+        return secondDerivative[i];
+    }
+
+    /** Number of breakpoints. */
+    public int breakpointCount() {
+        return breakpointCount;
+    }
+
+    /**
+     * Breakpoint {@code k} (ascending beam indices): a valid reading next to a discontinuity, i.e.
+     * both readings of a pair the adaptive test separates (paper: both i-1 and i are added), and a
+     * valid reading next to an invalid one. The two ends of the scan are not breakpoints.
+     */
+    public int breakpoint(int k) {
+        return breakpoints[k];
+    }
+
+    /** Number of segments (maximal runs of valid readings without a breakpoint between them). */
+    public int segmentCount() {
+        return segmentCount;
+    }
+
+    /** Number of segments with at least {@code minPoints} readings. */
+    public int segmentCount(int minPoints) {
+        int c = 0;
+        for (int s = 0; s < segmentCount; s++) {
+            if (segmentEnd[s] - segmentStart[s] + 1 >= minPoints) {
+                c++;
+            }
+        }
+        return c;
+    }
+
+    /** First beam index of segment {@code s}, inclusive. */
+    public int segmentStart(int s) {
+        return segmentStart[s];
+    }
+
+    /** Last beam index of segment {@code s}, inclusive. */
+    public int segmentEnd(int s) {
+        return segmentEnd[s];
+    }
+
+    /** Number of readings of segment {@code s}. */
+    public int segmentPoints(int s) {
+        return segmentEnd[s] - segmentStart[s] + 1;
+    }
+
+    /** What the detector concluded about segment {@code s}. */
+    public SegmentVerdict segmentVerdict(int s) {
+        return verdict[s];
+    }
+
+    /** Number of detected cylinders. */
+    public int objectCount() {
+        return objectCount;
+    }
+
+    /** Fitted centre of cylinder {@code k}, laser frame, x, m. */
+    public double objectXM(int k) {
+        return objectX[k];
+    }
+
+    /** Fitted centre of cylinder {@code k}, laser frame, y, m. */
+    public double objectYM(int k) {
+        return objectY[k];
+    }
+
+    /** Fitted (or fixed) radius of cylinder {@code k}, m. */
+    public double objectRadiusM(int k) {
+        return objectRadius[k];
+    }
+
+    /** RMS distance of cylinder {@code k}'s points from its circle, m. */
+    public double objectResidualM(int k) {
+        return objectResidual[k];
+    }
+
+    /** The segment cylinder {@code k} was fitted to. */
+    public int objectSegment(int k) {
+        return objectSegment[k];
+    }
+
+    /** First beam index of cylinder {@code k}'s segment. */
+    public int objectFirstIndex(int k) {
+        return segmentStart[objectSegment[k]];
+    }
+
+    /** Last beam index of cylinder {@code k}'s segment. */
+    public int objectLastIndex(int k) {
+        return segmentEnd[objectSegment[k]];
+    }
+
+    /** Number of readings cylinder {@code k} was fitted to. */
+    public int objectPoints(int k) {
+        return segmentPoints(objectSegment[k]);
+    }
+
+    /** The breakpoints as a new array (for tests and immutable snapshots). */
+    public int[] breakpointsCopy() {
+        return Arrays.copyOf(breakpoints, breakpointCount);
+    }
+}

@@ -1,0 +1,29 @@
+package edu.robotics.detect;
+
+/**
+ * What the detector concluded about one segment, in the order the checks run (cheapest first):
+ * the first check that fails names the verdict. For plots, debugging and tests.
+ */
+public enum SegmentVerdict {
+    /** Fewer valid points than {@link DetectorSettings#minPoints()}. */
+    TOO_FEW_POINTS,
+    /** The chord from first to last point is outside the gate derived from the radius bounds. */
+    CHORD_OUT_OF_RANGE,
+    /** The algebraic fit was singular or gave a negative squared radius. */
+    FIT_FAILED,
+    /** The fitted radius is outside the configured bounds. */
+    RADIUS_OUT_OF_RANGE,
+    /** The RMS distance of the points from the circle is above the residual bound. */
+    RESIDUAL_TOO_LARGE,
+    /** The arc is not convex towards the sensor: the centre is not behind the points, inside their bearings. */
+    NOT_CONVEX,
+    /** A straight line fits about as well as the circle (wall pieces, grazing walls). */
+    LINE_LIKE,
+    /**
+     * A closer object or the edge of the field of view hides part of it: the fitted silhouette
+     * extends past the visible end on that side.
+     */
+    OCCLUDED,
+    /** Accepted: reported as a cylinder. */
+    CYLINDER
+}

@@ -1,0 +1,150 @@
+package edu.robotics.detect;
+
+import static edu.robotics.detect.ScanFixtures.lmsAngle;
+import static edu.robotics.detect.ScanFixtures.lmsScan;
+import static edu.robotics.detect.ScanFixtures.scan;
+import static edu.robotics.detect.ScanFixtures.segments;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import org.junit.jupiter.api.Test;
+
+/** The closed-form segmentation vectors of docs/laser-detection.md section 11. */
+class SegmentationTest {
+
+    private static ScanWorkspace run(ScanWorkspace ws, double lambdaDeg, double sigma) {
+        new CylinderDetector(DetectorSettings.builder().lambdaDeg(lambdaDeg).sigmaRM(sigma)
+                .maxResidualM(0.015).build()).detect(ws);
+        return ws;
+    }
+
+    private static ScanWorkspace lms(ScanWorkspace ws) {
+        return run(ws, 10, 0.005);
+    }
+
+    @Test
+    void euclideanVectorE1() {
+        ScanWorkspace ws = run(scan(Math.toRadians(60), 5.0, 4.0, 4.5, 3.0, 2.0, 6.0), 120, 0);
+
+        assertThat(segments(ws)).isEqualTo("[0-1] [2-4] [5]");
+    }
+
+    @Test
+    void euclideanVectorE2WithNoiseTerm() {
+        ScanWorkspace ws = run(scan(Math.toRadians(60), 1.0, 1.2, 1.9, 1.0, 1.5), 120, 0.1);
+
+        assertThat(segments(ws)).isEqualTo("[0-1] [2-3] [4]");
+    }
+
+    @Test
+    void emptyScanHasNoSegments() {
+        ScanWorkspace ws = run(scan(Math.toRadians(0.5)), 10, 0.005);
+
+        assertThat(ws.segmentCount()).isZero();
+        assertThat(ws.breakpointCount()).isZero();
+        assertThat(ws.objectCount()).isZero();
+    }
+
+    @Test
+    void detectorRefusesAScanWhoseStepIsNotBelowLambda() {
+        CylinderDetector detector = new CylinderDetector(DetectorSettings.builder().lambdaDeg(1).build());
+        ScanWorkspace ws = scan(Math.toRadians(1), 1, 1, 1);
+
+        assertThatThrownBy(() -> detector.detect(ws)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("lambda");
+    }
+
+    @Test
+    void leftWallAtGrazingIncidenceSplitsOnlyBelowLambda() {
+        // y = +1 m: r = 1 / sin(phi), ranges decrease with the index; i <= 194 are beyond 8.183 m
+        ScanWorkspace ws = lms(lmsScan(i -> i > 180 ? 1 / Math.sin(lmsAngle(i)) : Double.NaN));
+
+        assertThat(segments(ws)).isEqualTo("[195] [196] [197] [198-360]");
+    }
+
+    @Test
+    void rightWallAtGrazingIncidencePinsThePreviousRange() {
+        // y = -1 m: ranges increase with the index; the r[i]-variant and the range-difference metric miss i = 162
+        ScanWorkspace ws = lms(lmsScan(i -> i < 180 ? -1 / Math.sin(lmsAngle(i)) : Double.NaN));
+
+        assertThat(segments(ws)).isEqualTo("[0-161] [162] [163] [164] [165]");
+    }
+
+    @Test
+    void frontWallAtNormalIncidenceIsOneSegment() {
+        ScanWorkspace ws = lms(lmsScan(i -> 2 / Math.cos(lmsAngle(i))));
+
+        assertThat(segments(ws)).isEqualTo("[29-331]");
+    }
+
+    @Test
+    void stepEdgeBreaksOnceWithBothReadingsAsBreakpoints() {
+        ScanWorkspace ws = lms(lmsScan(i -> i <= 180 ? 2.0 : 3.0));
+
+        assertThat(segments(ws)).isEqualTo("[0-180] [181-360]");
+        assertThat(ws.breakpointsCopy()).containsExactly(180, 181);
+    }
+
+    @Test
+    void reverseStepEdgeGivesTheSameSegments() {
+        ScanWorkspace ws = lms(lmsScan(i -> i <= 180 ? 3.0 : 2.0));
+
+        assertThat(segments(ws)).isEqualTo("[0-180] [181-360]");
+    }
+
+    @Test
+    void runOfNoReturnReadingsForcesBreaksOnBothSides() {
+        // a 2 m arc with 81.91 m "no return" readings in 100..120 (beyond the maximum range)
+        ScanWorkspace ws = lms(lmsScan(i -> i >= 100 && i <= 120 ? 81.91 : 2.0));
+
+        assertThat(segments(ws)).isEqualTo("[0-99] [121-360]");
+        assertThat(ws.breakpointsCopy()).containsExactly(99, 121);
+    }
+
+    @Test
+    void isolatedInvalidReadingSplitsAWall() {
+        ScanWorkspace ws = lms(lmsScan(i -> i == 180 ? 0 : 2 / Math.cos(lmsAngle(i))));
+
+        assertThat(segments(ws)).isEqualTo("[29-179] [181-331]");
+    }
+
+    @Test
+    void secondDerivativeIsUndefinedNextToInvalidReadings() {
+        ScanWorkspace ws = lms(lmsScan(i -> i >= 100 && i <= 120 ? 81.91 : 2.0));
+
+        for (int i = 98; i <= 122; i++) {
+            if (i >= 99 && i <= 121) {
+                assertThat(ws.secondDerivativeM(i)).as("reading %d", i).isNaN();
+            } else {
+                assertThat(ws.secondDerivativeM(i)).as("reading %d", i).isZero();
+            }
+        }
+        assertThat(ws.secondDerivativeM(0)).isNaN();
+        assertThat(ws.secondDerivativeM(360)).isNaN();
+    }
+
+    @Test
+    void secondDerivativeFollowsEquationFour() {
+        ScanWorkspace ws = run(scan(Math.toRadians(1), 1.0, 1.5, 3.1, 4.0), 10, 0.005);
+
+        assertThat(ws.secondDerivativeM(1)).isEqualTo(3.1 + 1.0 - 2 * 1.5);
+        assertThat(ws.secondDerivativeM(2)).isEqualTo(4.0 + 1.5 - 2 * 3.1);
+    }
+
+    @Test
+    void secondDerivativeSpikesOnBothSidesOfAStep() {
+        ScanWorkspace ws = lms(lmsScan(i -> i <= 180 ? 2.0 : 3.0));
+
+        assertThat(ws.secondDerivativeM(180)).isEqualTo(1.0);
+        assertThat(ws.secondDerivativeM(181)).isEqualTo(-1.0);
+        assertThat(ws.secondDerivativeM(179)).isZero();
+        assertThat(ws.secondDerivativeM(182)).isZero();
+    }
+
+    @Test
+    void singleReadingSegmentIsListedOnceAsBreakpoint() {
+        ScanWorkspace ws = lms(lmsScan(i -> i > 180 ? 1 / Math.sin(lmsAngle(i)) : Double.NaN));
+
+        assertThat(ws.breakpointsCopy()).containsExactly(195, 196, 197, 198);
+    }
+}
