@@ -1,0 +1,277 @@
+package edu.robotics;
+
+import edu.robotics.approach.ApproachPoint;
+import edu.robotics.approach.ObjectTracker;
+import edu.robotics.approach.TrackedObject;
+import edu.robotics.framework.AdviserContext;
+import edu.robotics.framework.IAdviser;
+import edu.robotics.framework.Key;
+import edu.robotics.framework.ModuleContext;
+import edu.robotics.framework.ParameterDeclarations;
+import edu.robotics.framework.Parameters;
+import edu.robotics.framework.Post;
+import edu.robotics.framework.Space;
+import edu.robotics.framework.data.MapLandmark;
+import edu.robotics.framework.data.MapVector;
+import edu.robotics.framework.data.MapVectors;
+import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.motion.DriveToPointTask;
+import edu.robotics.framework.task.Plan;
+import edu.robotics.framework.task.PostTask;
+import edu.robotics.framework.task.Task;
+import edu.robotics.framework.task.TaskContext;
+import edu.robotics.framework.task.TaskState;
+import edu.robotics.framework.task.Tasks;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.function.Function;
+import org.slf4j.Logger;
+
+/**
+ * The paper's approach behaviour: watches the object vectors ObjectSensor posts, and for an object
+ * in an area the robot has not visited (no {@link MapLandmark} within {@code visit_radius_m}) emits
+ * a composition of built-in tasks: drive to a point {@code standoff_m} before the object's surface
+ * on the line from the robot ({@link DriveToPointTask}), then post a {@code MapLandmark} under
+ * {@code landmarks/<id>} marking it visited.
+ *
+ * <p>Objects are tracked in the world frame and chased only once confirmed (detected in
+ * {@code confirm_hits} of the last {@code confirm_window} scans within {@code gate_m}), so one noisy
+ * detection does not move the robot. While its approach task is proposed or running the adviser
+ * proposes nothing new. An approach that is interrupted, times out or fails is retried after
+ * {@code retry_delay_s}, at most {@code max_attempts} times; then the object is given up (logged).
+ * A rejected proposal (the drive is held by a higher priority) is simply offered again. Laser-frame
+ * vectors (no robot pose at scan time) cannot be placed in the world and are ignored.
+ */
+public final class ObjectAdvisor implements IAdviser {
+
+    private Logger log;
+    private ObjectTracker tracker;
+    private double visitRadiusM;
+    private double standoffMm;
+    private double toleranceMm;
+    private double speedMmS;
+    private int priority;
+    private Duration timeout;
+    private int maxAttempts;
+    private long retryDelayNanos;
+
+    private long lastVectorsSequence = -1;
+    private boolean reportedLaserFrame;
+    private final Map<Long, Attempts> attempts = new HashMap<>();
+    private Approach current;
+
+    /** Per-object history of approach attempts. */
+    private static final class Attempts {
+        String landmarkId;
+        int failures;
+        long retryAtNanos = Long.MIN_VALUE;
+        boolean abandoned;
+        boolean visited;
+    }
+
+    /** The approach task this adviser proposed last, and whom it is for. */
+    private record Approach(Task task, TrackedObject target, String landmarkId) {
+    }
+
+    /** Cheap: everything is set up in {@link #configure}. */
+    public ObjectAdvisor() {
+    }
+
+    @Override
+    public void declareParameters(ParameterDeclarations p) {
+        p.realAbove("visit_radius_m", 0.5, 0, 100, "an object with a landmark within this distance counts as"
+                + " visited, metres");
+        p.real("standoff_m", 0.4, 0, 10, "gap left between the robot's centre and the object's surface, metres");
+        p.realAbove("gate_m", 0.3, 0, 10, "largest distance between detections of the same object, metres");
+        p.integer("confirm_hits", 3, 1, 30, "detections needed within the confirmation window before approaching");
+        p.integer("confirm_window", 5, 1, 30, "confirmation window, scans");
+        p.integer("max_attempts", 3, 1, 1000, "approaches to one object before giving up on it");
+        p.realAbove("retry_delay_s", 5, 0, 86_400, "wait after a failed approach before trying again, s");
+        p.integer("priority", 20, -1_000_000, 1_000_000, "priority of the approach task (higher wins the drive)");
+        p.realAbove("speed_mm_s", 300, 0, 5000, "cruise speed of the approach, mm/s");
+        p.realAbove("arrival_tolerance_mm", 100, 0, 10_000, "how close to the approach point counts as arrived, mm");
+        p.realAbove("timeout_s", 60, 0, 86_400, "longest one approach may take, s");
+    }
+
+    @Override
+    public void configure(ModuleContext context) {
+        Parameters p = context.parameters();
+        int hits = (int) p.integer("confirm_hits");
+        int window = (int) p.integer("confirm_window");
+        if (hits > window) {
+            throw new IllegalArgumentException("ObjectAdvisor.confirm_hits (" + hits + ", " + p.origin("confirm_hits")
+                    + ") must not exceed ObjectAdvisor.confirm_window (" + window + ", "
+                    + p.origin("confirm_window") + ")");
+        }
+        tracker = new ObjectTracker(p.real("gate_m"), hits, window);
+        visitRadiusM = p.real("visit_radius_m");
+        standoffMm = p.real("standoff_m") * 1000;
+        toleranceMm = p.real("arrival_tolerance_mm");
+        speedMmS = p.real("speed_mm_s");
+        priority = (int) p.integer("priority");
+        timeout = Duration.ofNanos(Math.round(p.real("timeout_s") * 1e9));
+        maxAttempts = (int) p.integer("max_attempts");
+        retryDelayNanos = Math.round(p.real("retry_delay_s") * 1e9);
+        log = context.logger();
+    }
+
+    @Override
+    public Set<Key<?>> watchedKeys() {
+        return Set.of(MapVectors.KEY);
+    }
+
+    @Override
+    public Plan advise(AdviserContext context) {
+        ingestVectors(context.space());
+        long now = context.nowNanos();
+        if (current != null) {
+            TaskState state = context.stateOf(current.task());
+            boolean active = context.activeTasks().stream().anyMatch(t -> t == current.task());
+            if (active || state == TaskState.PROPOSED || state == TaskState.COMMITTED || state == TaskState.RUNNING) {
+                return Plan.none();
+            }
+            if (state == TaskState.REJECTED) {
+                // the drive is busy with something more important: keep offering the same approach
+                return Plan.of(priority, current.task(), timeout);
+            }
+            finish(current, state, now);
+            current = null;
+        }
+        Pose2D robot = context.space().latestValue(Pose2D.ROBOT_POSE).orElse(null);
+        if (robot == null) {
+            return Plan.none();
+        }
+        List<MapLandmark> landmarks = landmarks(context.space());
+        TrackedObject target = null;
+        double best = Double.POSITIVE_INFINITY;
+        for (TrackedObject t : tracker.confirmed()) {
+            Attempts a = attempts.computeIfAbsent(t.id(), id -> new Attempts());
+            if (a.abandoned || a.visited || now < a.retryAtNanos) {
+                continue;
+            }
+            if (visited(t, landmarks)) {
+                a.visited = true;
+                continue;
+            }
+            double d = robot.distanceToMm(t.xM() * 1000, t.yM() * 1000);
+            if (d < best) {
+                best = d;
+                target = t;
+            }
+        }
+        if (target == null) {
+            return Plan.none();
+        }
+        current = approach(target, robot, context.space());
+        return Plan.of(priority, current.task(), timeout);
+    }
+
+    private void ingestVectors(Space view) {
+        for (Post<MapVectors> post : view.newerThan(MapVectors.KEY, lastVectorsSequence)) {
+            lastVectorsSequence = post.sequence();
+            List<MapVector> vectors = post.value().vectors();
+            List<ObjectTracker.Detection> detections = new ArrayList<>(vectors.size());
+            boolean laserFrame = false;
+            for (MapVector v : vectors) {
+                if (v.isWorld()) {
+                    detections.add(new ObjectTracker.Detection(v.xM(), v.yM(), v.radiusM()));
+                } else {
+                    laserFrame = true;
+                }
+            }
+            if (laserFrame && detections.isEmpty()) {
+                if (!reportedLaserFrame) {
+                    reportedLaserFrame = true;
+                    log.warn("object vectors are in the laser frame (no robot pose at scan time): cannot place them in"
+                            + " the world, ignoring them");
+                }
+                continue;
+            }
+            reportedLaserFrame = false;
+            tracker.update(detections);
+        }
+    }
+
+    private static List<MapLandmark> landmarks(Space view) {
+        List<MapLandmark> all = new ArrayList<>();
+        for (Post<?> p : view.latestWithPrefix(MapLandmark.PREFIX)) {
+            if (p.value() instanceof MapLandmark m) {
+                all.add(m);
+            }
+        }
+        return all;
+    }
+
+    private boolean visited(TrackedObject t, List<MapLandmark> landmarks) {
+        for (MapLandmark m : landmarks) {
+            if (t.distanceTo(m.xM(), m.yM()) <= visitRadiusM) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private Approach approach(TrackedObject target, Pose2D robot, Space view) {
+        Attempts a = attempts.get(target.id());
+        if (a.landmarkId == null) {
+            a.landmarkId = freshLandmarkId(view, target.id());
+        }
+        String id = a.landmarkId;
+        double x = target.xM();
+        double y = target.yM();
+        double r = target.radiusM();
+        Function<TaskContext, MapLandmark> visit = ctx -> new MapLandmark(id, x, y, r, "cylinder", ctx.nowNanos());
+        Task mark = PostTask.computed(MapLandmark.key(id), visit);
+        ApproachPoint point = ApproachPoint.of(robot.xMm(), robot.yMm(), x * 1000, y * 1000, r * 1000, standoffMm,
+                toleranceMm);
+        Task task = point == null ? mark
+                : Tasks.sequence(new DriveToPointTask(point.xMm(), point.yMm(), toleranceMm, speedMmS), mark);
+        log.info(String.format(Locale.ROOT, "approaching %s (%s) %s", id, target,
+                point == null ? "from where the robot stands"
+                        : String.format(Locale.ROOT, "via (%.0f, %.0f) mm", point.xMm(), point.yMm())));
+        return new Approach(task, target, id);
+    }
+
+    /** A landmark id not used in the space yet: {@code object-<n>}. */
+    private static String freshLandmarkId(Space view, long trackId) {
+        long n = trackId;
+        while (view.latest(MapLandmark.key("object-" + n)).isPresent()) {
+            n++;
+        }
+        return "object-" + n;
+    }
+
+    private void finish(Approach done, TaskState state, long now) {
+        Attempts a = attempts.get(done.target().id());
+        if (state == TaskState.FINISHED) {
+            a.visited = true;
+            log.info("visited {} at ({}, {}) m", done.landmarkId(), fmt(done.target().xM()), fmt(done.target().yM()));
+            return;
+        }
+        a.failures++;
+        String what = state == TaskState.UNKNOWN ? "ended without a recorded outcome" : state.name().toLowerCase(Locale.ROOT);
+        if (a.failures >= maxAttempts) {
+            a.abandoned = true;
+            log.warn("giving up on {} at ({}, {}) m: approach {} on attempt {} of {}", done.landmarkId(),
+                    fmt(done.target().xM()), fmt(done.target().yM()), what, a.failures, maxAttempts);
+        } else {
+            a.retryAtNanos = now + retryDelayNanos;
+            log.warn("approach to {} {} (attempt {} of {}); retrying in {} s", done.landmarkId(), what, a.failures,
+                    maxAttempts, fmt(retryDelayNanos / 1e9));
+        }
+    }
+
+    private static String fmt(double v) {
+        return String.format(Locale.ROOT, "%.2f", v);
+    }
+
+    /** The object tracker, for tests and status displays. */
+    ObjectTracker tracker() {
+        return tracker;
+    }
+}
