@@ -74,6 +74,11 @@ public final class AdaptiveBreakpointCriterion {
         return noiseM;
     }
 
+    /** {@code cos(dphi)}, for callers that inline {@link #isBreak}. */
+    public double cosStep() {
+        return cosStep;
+    }
+
     /** The configured angular step, rad. */
     public double stepRad() {
         return stepRad;

@@ -14,13 +14,15 @@ package edu.robotics.detect;
  * never makes the fit worse. Not thread-safe.
  */
 public final class CircleFitter {
-    private static final double CONVERGED_M2 = 1e-14;
+    /** Steps below 0.1 mm (squared, m^2) end the iteration: far below any laser's noise. */
+    private static final double CONVERGED_M2 = 1e-8;
     private static final int MAX_HALVINGS = 4;
 
     private double centreX;
     private double centreY;
     private double radius;
     private double rms;
+    private double lineResidual;
 
     /** Centre x of the last successful fit, m. */
     public double centreX() {
@@ -37,6 +39,15 @@ public final class CircleFitter {
         return radius;
     }
 
+    /**
+     * RMS perpendicular distance of the points of the last algebraic fit from their total-least-squares
+     * line, m: a by-product of the fit's sums (the smaller eigenvalue of their scatter matrix), set
+     * even when the fit itself fails.
+     */
+    public double lineResidual() {
+        return lineResidual;
+    }
+
     /** RMS geometric residual of the last successful fit, m. */
     public double rms() {
         return rms;
@@ -49,6 +60,15 @@ public final class CircleFitter {
      *         radius is not positive; the fields then keep their previous values
      */
     public boolean fitAlgebraic(double[] x, double[] y, int from, int to) {
+        if (!fitAlgebraicCircle(x, y, from, to)) {
+            return false;
+        }
+        rms = Math.sqrt(cost(x, y, from, to, centreX, centreY, radius) / (to - from + 1));
+        return true;
+    }
+
+    /** The algebraic fit without the residual (which {@link #refine} computes anyway); rms is NaN. */
+    boolean fitAlgebraicCircle(double[] x, double[] y, int from, int to) {
         int count = to - from + 1;
         if (count < 3) {
             return false;
@@ -60,21 +80,16 @@ public final class CircleFitter {
         for (int i = from + 1; i <= to; i++) {
             double xi = x[i];
             double yi = y[i];
-            if (xi < minX) {
-                minX = xi;
-            } else if (xi > maxX) {
-                maxX = xi;
-            }
-            if (yi < minY) {
-                minY = yi;
-            } else if (yi > maxY) {
-                maxY = yi;
-            }
+            minX = Math.min(minX, xi);
+            maxX = Math.max(maxX, xi);
+            minY = Math.min(minY, yi);
+            maxY = Math.max(maxY, yi);
         }
         double cx = 0.5 * (minX + maxX);
         double cy = 0.5 * (minY + maxY);
         double s = 0.5 * Math.max(maxX - minX, maxY - minY);
         if (!(s > 0)) {
+            lineResidual = 0;
             return false;
         }
         double inv = 1.0 / s;
@@ -99,6 +114,14 @@ public final class CircleFitter {
             svz += v * z;
             sz += z;
         }
+        double mu = su / count;
+        double mv = sv / count;
+        double cuu = suu / count - mu * mu;
+        double cvv = svv / count - mv * mv;
+        double cuv = suv / count - mu * mv;
+        double half = 0.5 * (cuu - cvv);
+        double smallest = 0.5 * (cuu + cvv) - Math.sqrt(half * half + cuv * cuv);
+        lineResidual = s * Math.sqrt(Math.max(0, smallest));
         // Least squares for u^2 + v^2 = 2a u + 2b v + c: rows [2u, 2v, 1], right-hand side z.
         double m00 = 4 * suu;
         double m01 = 4 * suv;
@@ -130,24 +153,45 @@ public final class CircleFitter {
         centreX = cx + s * a;
         centreY = cy + s * b;
         radius = s * Math.sqrt(r2);
-        rms = Math.sqrt(cost(x, y, from, to, centreX, centreY, radius) / count);
+        rms = Double.NaN;
         return true;
     }
 
     /**
      * Refines the current circle (from {@link #fitAlgebraic}) by Gauss-Newton on the geometric
-     * error, at most {@code maxIterations} steps.
+     * error, at most {@code maxIterations} steps. Each pass over the points evaluates the error of
+     * the current circle and its Jacobian together (one square root per point); a step that made
+     * the error larger is taken back halfway, a few times at most.
      *
-     * @return false if the normal equations became singular before any improvement; the fields
-     *         then still hold a valid, no worse circle
+     * @return false if a point coincides with the centre; the fields then still hold a valid, no
+     *         worse circle
      */
     public boolean refine(double[] x, double[] y, int from, int to, int maxIterations) {
+        return refine(x, y, from, to, maxIterations, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * As {@link #refine(double[], double[], int, int, int)}, but stops after the first pass when the
+     * starting circle's RMS residual exceeds {@code giveUpRms} (the fields then hold the starting
+     * circle with that residual): a detector that will reject the segment anyway saves the iterations.
+     */
+    public boolean refine(double[] x, double[] y, int from, int to, int maxIterations, double giveUpRms) {
         int count = to - from + 1;
+        double giveUpCost = giveUpRms * giveUpRms * count;
         double a = centreX;
         double b = centreY;
         double r = radius;
-        double cost = cost(x, y, from, to, a, b, r);
-        for (int iter = 0; iter < maxIterations; iter++) {
+        double bestA = a;
+        double bestB = b;
+        double bestR = r;
+        double bestCost = Double.POSITIVE_INFINITY;
+        double da = 0;
+        double db = 0;
+        double dr = 0;
+        int halvings = 0;
+        boolean ok = true;
+        for (int pass = 0; pass <= maxIterations + MAX_HALVINGS; pass++) {
+            double cost = 0;
             double j00 = 0;
             double j01 = 0;
             double j02 = 0;
@@ -161,23 +205,49 @@ public final class CircleFitter {
                 double dy = y[i] - b;
                 double d = Math.sqrt(dx * dx + dy * dy);
                 if (d == 0) {
-                    return false;
+                    ok = false;
+                    break;
                 }
-                double ux = dx / d;
-                double uy = dy / d;
+                double inv = 1 / d;
+                double ux = dx * inv;
+                double uy = dy * inv;
                 double e = d - r;
-                // J_i = [-ux, -uy, -1]
+                cost += e * e;
+                // J_i = [-ux, -uy, -1]; accumulate J^T J and -J^T e
                 j00 += ux * ux;
                 j01 += ux * uy;
                 j02 += ux;
                 j11 += uy * uy;
                 j12 += uy;
-                g0 -= ux * e;
-                g1 -= uy * e;
-                g2 -= e;
+                g0 += ux * e;
+                g1 += uy * e;
+                g2 += e;
+            }
+            if (!ok) {
+                break;
+            }
+            if (cost > bestCost) {
+                // the last step overshot: go back halfway towards the best circle
+                if (++halvings > MAX_HALVINGS) {
+                    break;
+                }
+                da *= 0.5;
+                db *= 0.5;
+                dr *= 0.5;
+                a = bestA + da;
+                b = bestB + db;
+                r = bestR + dr;
+                continue;
+            }
+            bestA = a;
+            bestB = b;
+            bestR = r;
+            bestCost = cost;
+            halvings = 0;
+            if (pass >= maxIterations || pass == 0 && cost > giveUpCost) {
+                break;
             }
             double j22 = count;
-            // solve (J^T J) delta = -J^T e, with -J^T e = (sum ux e, sum uy e, sum e) = -(g0, g1, g2)
             double c00 = j11 * j22 - j12 * j12;
             double c01 = j02 * j12 - j01 * j22;
             double c02 = j01 * j12 - j02 * j11;
@@ -188,41 +258,29 @@ public final class CircleFitter {
             double c11 = j00 * j22 - j02 * j02;
             double c12 = j01 * j02 - j00 * j12;
             double c22 = j00 * j11 - j01 * j01;
-            double r0 = -g0;
-            double r1 = -g1;
-            double r2 = -g2;
-            double da = (c00 * r0 + c01 * r1 + c02 * r2) / det;
-            double db = (c01 * r0 + c11 * r1 + c12 * r2) / det;
-            double dr = (c02 * r0 + c12 * r1 + c22 * r2) / det;
-            boolean improved = false;
-            for (int h = 0; h <= MAX_HALVINGS; h++) {
-                double na = a + da;
-                double nb = b + db;
-                double nr = r + dr;
-                if (nr > 0) {
-                    double nc = cost(x, y, from, to, na, nb, nr);
-                    if (nc <= cost) {
-                        a = na;
-                        b = nb;
-                        r = nr;
-                        cost = nc;
-                        improved = true;
-                        break;
-                    }
-                }
-                da *= 0.5;
-                db *= 0.5;
-                dr *= 0.5;
+            double invDet = 1 / det;
+            da = (c00 * g0 + c01 * g1 + c02 * g2) * invDet;
+            db = (c01 * g0 + c11 * g1 + c12 * g2) * invDet;
+            dr = (c02 * g0 + c12 * g1 + c22 * g2) * invDet;
+            if (da * da + db * db + dr * dr < CONVERGED_M2) {
+                // the step is far below the noise: the error at the best circle is final
+                break;
             }
-            if (!improved || da * da + db * db + dr * dr < CONVERGED_M2) {
+            a = bestA + da;
+            b = bestB + db;
+            r = bestR + dr;
+            if (!(r > 0)) {
                 break;
             }
         }
-        centreX = a;
-        centreY = b;
-        radius = r;
-        rms = Math.sqrt(cost / count);
-        return true;
+        if (bestCost == Double.POSITIVE_INFINITY) {
+            return false;
+        }
+        centreX = bestA;
+        centreY = bestB;
+        radius = bestR;
+        rms = Math.sqrt(bestCost / count);
+        return ok;
     }
 
     /**
@@ -252,57 +310,78 @@ public final class CircleFitter {
         }
         double a = mx + 0.8 * knownRadius * mx / m;
         double b = my + 0.8 * knownRadius * my / m;
-        double cost = cost(x, y, from, to, a, b, knownRadius);
-        for (int iter = 0; iter < maxIterations; iter++) {
+        double bestA = a;
+        double bestB = b;
+        double bestCost = Double.POSITIVE_INFINITY;
+        double da = 0;
+        double db = 0;
+        int halvings = 0;
+        for (int pass = 0; pass <= maxIterations + MAX_HALVINGS; pass++) {
+            double cost = 0;
             double j00 = 0;
             double j01 = 0;
             double j11 = 0;
             double g0 = 0;
             double g1 = 0;
+            boolean ok = true;
             for (int i = from; i <= to; i++) {
                 double dx = x[i] - a;
                 double dy = y[i] - b;
                 double d = Math.sqrt(dx * dx + dy * dy);
                 if (d == 0) {
-                    return false;
+                    ok = false;
+                    break;
                 }
                 double ux = dx / d;
                 double uy = dy / d;
                 double e = d - knownRadius;
+                cost += e * e;
                 j00 += ux * ux;
                 j01 += ux * uy;
                 j11 += uy * uy;
                 g0 += ux * e;
                 g1 += uy * e;
             }
+            if (!ok) {
+                break;
+            }
+            if (cost > bestCost) {
+                if (++halvings > MAX_HALVINGS) {
+                    break;
+                }
+                da *= 0.5;
+                db *= 0.5;
+                a = bestA + da;
+                b = bestB + db;
+                continue;
+            }
+            bestA = a;
+            bestB = b;
+            bestCost = cost;
+            halvings = 0;
+            if (pass >= maxIterations) {
+                break;
+            }
             double det = j00 * j11 - j01 * j01;
             if (!(Math.abs(det) > 1e-15 * count * count)) {
                 break;
             }
             // J_i = [-ux, -uy]: delta = (J^T J)^-1 (sum ux e, sum uy e)
-            double da = (j11 * g0 - j01 * g1) / det;
-            double db = (j00 * g1 - j01 * g0) / det;
-            boolean improved = false;
-            for (int h = 0; h <= MAX_HALVINGS; h++) {
-                double nc = cost(x, y, from, to, a + da, b + db, knownRadius);
-                if (nc <= cost) {
-                    a += da;
-                    b += db;
-                    cost = nc;
-                    improved = true;
-                    break;
-                }
-                da *= 0.5;
-                db *= 0.5;
-            }
-            if (!improved || da * da + db * db < CONVERGED_M2) {
+            da = (j11 * g0 - j01 * g1) / det;
+            db = (j00 * g1 - j01 * g0) / det;
+            if (da * da + db * db < CONVERGED_M2) {
                 break;
             }
+            a = bestA + da;
+            b = bestB + db;
         }
-        centreX = a;
-        centreY = b;
+        if (bestCost == Double.POSITIVE_INFINITY) {
+            return false;
+        }
+        centreX = bestA;
+        centreY = bestB;
         radius = knownRadius;
-        rms = Math.sqrt(cost / count);
+        rms = Math.sqrt(bestCost / count);
         return true;
     }
 

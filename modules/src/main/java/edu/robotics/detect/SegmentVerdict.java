@@ -1,8 +1,8 @@
 package edu.robotics.detect;
 
 /**
- * What the detector concluded about one segment, in the order the checks run (cheapest first):
- * the first check that fails names the verdict. For plots, debugging and tests.
+ * What the detector concluded about one segment: the first check that failed names the verdict
+ * (the order of the checks is in {@link CylinderDetector}). For plots, debugging and tests.
  */
 public enum SegmentVerdict {
     /** Fewer valid points than {@link DetectorSettings#minPoints()}. */
@@ -17,7 +17,10 @@ public enum SegmentVerdict {
     RESIDUAL_TOO_LARGE,
     /** The arc is not convex towards the sensor: the centre is not behind the points, inside their bearings. */
     NOT_CONVEX,
-    /** A straight line fits about as well as the circle (wall pieces, grazing walls). */
+    /**
+     * A straight line fits about as well as the circle, or within twice the range noise (wall
+     * pieces, grazing walls).
+     */
     LINE_LIKE,
     /**
      * A closer object or the edge of the field of view hides part of it: the fitted silhouette
