@@ -35,7 +35,9 @@ import org.slf4j.Logger;
  *   <li>{@link ScanFeatures} under {@code objects/features}: breakpoints, segments and the
  *       second-derivative image, for plots and debugging ({@code ObjectSensor.post_features}).</li>
  * </ul>
+ * Scans posted faster than it runs are coalesced: the newest is processed, each scan at most once.
  * The detector itself allocates nothing per scan; the posted values are new immutable objects.
+ * Details and parameters: docs/object-detector.md.
  */
 public final class ObjectSensor implements ISensor {
 
