@@ -12,12 +12,13 @@ import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.results.Result;
 import org.openjdk.jmh.results.RunResult;
 import org.openjdk.jmh.runner.Runner;
+import org.openjdk.jmh.runner.format.OutputFormatFactory;
 import org.openjdk.jmh.runner.options.Options;
-import org.openjdk.jmh.runner.options.OptionsBuilder;
-import org.openjdk.jmh.runner.options.TimeValue;
 import org.openjdk.jmh.runner.options.VerboseMode;
 
 /**
@@ -52,18 +53,16 @@ public final class DetectorFigures implements FigureSource {
     }
 
     private static List<Figure> timing(boolean quick) throws Exception {
-        Options options = new OptionsBuilder()
-                .include(DetectorBenchmark.class.getName() + ".detectScan")
-                .forks(quick ? 0 : 1)
-                .warmupIterations(quick ? 1 : 3)
-                .warmupTime(TimeValue.milliseconds(quick ? 300 : 1000))
-                .measurementIterations(quick ? 2 : 5)
-                .measurementTime(TimeValue.milliseconds(quick ? 300 : 1000))
-                .shouldFailOnError(true)
-                // the bench command prints only figure lines on standard output
-                .verbosity(VerboseMode.SILENT)
+        Options options = JmhRuns.options(DetectorBenchmark.class, "detectScan", quick)
+                .mode(Mode.SampleTime)
+                .timeUnit(TimeUnit.MICROSECONDS)
                 .build();
-        Collection<RunResult> results = new Runner(options).run();
+        // JMH's own report goes nowhere: stdout carries only the figure lines
+        Collection<RunResult> results = new Runner(options,
+                OutputFormatFactory.createFormatInstance(System.err, VerboseMode.SILENT)).run();
+        if (results.isEmpty()) {
+            throw new IllegalStateException("JMH ran no detector benchmark");
+        }
         Result<?> primary = results.iterator().next().getPrimaryResult();
         return List.of(
                 new Figure("objectsensor_us_per_scan", primary.getStatistics().getPercentile(50), "us"),

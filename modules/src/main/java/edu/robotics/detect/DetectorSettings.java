@@ -10,8 +10,8 @@ import java.util.Locale;
  *
  * <p>Defaults follow the paper (lambda 10 deg, sigma_r 5 mm) and docs/laser-detection.md: at least
  * three points per segment (a 20 cm cylinder gets about four beams at 6 m with a 0.5 deg step),
- * radius 5-30 cm, RMS residual at most 3 sigma_r, a line fit at least three times worse than the
- * circle and worse than 2 sigma_r.
+ * radius 5-30 cm, RMS residual at most 3 sigma_r, a line fit at least twice as bad as the circle
+ * and worse than 2 sigma_r (tuned on synthetic scenes: see docs/object-detector.md).
  */
 public final class DetectorSettings {
 

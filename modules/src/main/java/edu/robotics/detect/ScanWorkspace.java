@@ -4,9 +4,9 @@ import edu.robotics.framework.data.LaserRangeScanData;
 import java.util.Arrays;
 
 /**
- * The preallocated per-scan state of the detector: the loaded scan (ranges in metres, validity,
- * Cartesian points), the second-derivative image, the breakpoints, the segments with their verdicts,
- * and the detected cylinders. {@link CylinderDetector#detect} overwrites it for every scan; arrays
+ * The preallocated per-scan state of the detector: the loaded scan (ranges in metres, validity;
+ * Cartesian points only for the segments that get fitted), the second-derivative image, the
+ * breakpoints, the segments with their verdicts, and the detected cylinders. {@link CylinderDetector#detect} overwrites it for every scan; arrays
  * grow only when a scan has more readings than any before, so steady state allocates nothing.
  *
  * <p>Not thread-safe: one workspace per thread. Readers copy what they keep ({@link ScanFeatures}).

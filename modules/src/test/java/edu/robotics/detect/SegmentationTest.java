@@ -142,6 +142,38 @@ class SegmentationTest {
     }
 
     @Test
+    void segmentationAgreesWithTheReferenceCriterionOnRandomScans() {
+        // the detector inlines AdaptiveBreakpointCriterion.isBreak; both must split identically
+        java.util.Random random = new java.util.Random(17);
+        AdaptiveBreakpointCriterion reference = new AdaptiveBreakpointCriterion(ScanFixtures.LMS_STEP,
+                Math.toRadians(10), 0.005);
+        for (int t = 0; t < 200; t++) {
+            double base = 0.5 + 7 * random.nextDouble();
+            double[] r = new double[361];
+            for (int i = 0; i < 361; i++) {
+                base = random.nextInt(20) == 0 ? 0.5 + 7 * random.nextDouble() : base + 0.02 * random.nextGaussian();
+                r[i] = random.nextInt(30) == 0 ? 0 : Math.max(0.05, base);
+            }
+            ScanWorkspace ws = lms(lmsScan(i -> r[i]));
+            StringBuilder expected = new StringBuilder();
+            int start = -1;
+            for (int i = 0; i <= 361; i++) {
+                boolean valid = i < 361 && r[i] > 0 && r[i] < ScanFixtures.LMS_MAX_M;
+                boolean breaks = !valid || start >= 0 && reference.isBreak(r[i - 1], r[i]);
+                if (start >= 0 && breaks) {
+                    expected.append(expected.length() > 0 ? " " : "").append('[').append(start)
+                            .append(i - 1 > start ? "-" + (i - 1) : "").append(']');
+                    start = -1;
+                }
+                if (valid && start < 0) {
+                    start = i;
+                }
+            }
+            assertThat(segments(ws)).as("trial %d", t).isEqualTo(expected.toString());
+        }
+    }
+
+    @Test
     void singleReadingSegmentIsListedOnceAsBreakpoint() {
         ScanWorkspace ws = lms(lmsScan(i -> i > 180 ? 1 / Math.sin(lmsAngle(i)) : Double.NaN));
 
