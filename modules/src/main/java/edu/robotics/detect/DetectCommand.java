@@ -36,15 +36,19 @@ import picocli.CommandLine.Spec;
  * Exit status: 0 when the file was read (even with skipped records), 1 when it could not be opened
  * or read, 2 for bad options (including lambda not above a scan's angular step).
  */
-@Command(name = "detect", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Runs the laser object detector over a scan file (CARMEN FLASER/ROBOTLASER1 logs, .gz too)",
-                "and prints one JSON object per scan: breakpoints, segments and cylinders found."})
+@Command(name = "detect", sortOptions = false,
+        description = "Runs the laser object detector over a scan file (CARMEN FLASER/ROBOTLASER1 logs, .gz too)"
+                + " and prints one JSON object per scan: breakpoints, segments and the cylinders found"
+                + " (fitted centres, laser frame; world frame too when the file gives the pose).")
 public final class DetectCommand implements Callable<Integer> {
     /** Individual problem lines printed before only the count is kept. */
     private static final int MAX_PROBLEMS_PRINTED = 50;
 
     @Spec
     private CommandSpec spec;
+
+    @Option(names = {"-h", "--help"}, usageHelp = true, description = "Show this help and exit.")
+    private boolean help;
 
     @Parameters(index = "0", paramLabel = "FILE", description = "Scan file: CARMEN log (.log or .log.gz).")
     private Path file;
