@@ -27,6 +27,7 @@ public final class Main {
     public static CommandLine commandLine() {
         CommandLine cli = new CommandLine(new RunCommand());
         cli.addSubcommand("bench", new BenchCommand());
+        cli.addSubcommand("detect", new edu.robotics.detect.DetectCommand());
         InjectionClientCommands.register(cli);
         cli.setExitCodeExceptionMapper(e -> 1);
         cli.setParameterExceptionHandler((ex, a) -> {

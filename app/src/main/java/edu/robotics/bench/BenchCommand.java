@@ -36,6 +36,7 @@ public final class BenchCommand implements Callable<Integer> {
         List<FigureSource> all = new ArrayList<>();
         all.add(new FrameworkFigures());
         all.add(new McapFigures());
+        all.add(new DetectorFigures());
         return all;
     }
 
