@@ -28,6 +28,7 @@ public final class Main {
         CommandLine cli = new CommandLine(new RunCommand());
         cli.addSubcommand("bench", new BenchCommand());
         cli.addSubcommand("detect", new edu.robotics.detect.DetectCommand());
+        cli.addSubcommand("arcos", new edu.robotics.arcos.ArcosCommand());
         InjectionClientCommands.register(cli);
         cli.setExitCodeExceptionMapper(e -> 1);
         cli.setParameterExceptionHandler((ex, a) -> {

@@ -37,6 +37,7 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new FrameworkFigures());
         all.add(new McapFigures());
         all.add(new DetectorFigures());
+        all.add(new ArcosFigures());
         return all;
     }
 
