@@ -406,7 +406,10 @@ public final class Lms200Driver {
 
     private void onAck(long position) {
         Exchange x = exchange;
-        if (x == null || position < x.sentPosition || x.phase != Phase.AWAIT_ACK) {
+        // An ACK while waiting to resend after a NAK is taken too: when a request interrupts a frame,
+        // the cut-off frame's data bytes are rescanned as bytes outside frames, and a 15h among them
+        // looks like a NAK; the device's real ACK follows and cancels the resend.
+        if (x == null || position < x.sentPosition || x.phase == Phase.AWAIT_REPLY) {
             return;
         }
         x.phase = Phase.AWAIT_REPLY;
