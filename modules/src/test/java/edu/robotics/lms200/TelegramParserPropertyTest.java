@@ -20,7 +20,7 @@ import net.jqwik.api.Provide;
  * handshake bytes: the parser must recover every intact frame, in order, and report nothing else,
  * however the stream is cut into chunks.
  */
-class TelegramParserProperties {
+class TelegramParserPropertyTest {
 
     /** One piece of a generated stream. */
     record Segment(Kind kind, byte[] bytes) {
@@ -73,7 +73,7 @@ class TelegramParserProperties {
 
     @Provide
     Arbitrary<Stream> streams() {
-        return segments().list().ofMinSize(1).ofMaxSize(25).map(TelegramParserProperties::assemble);
+        return segments().list().ofMinSize(1).ofMaxSize(25).map(TelegramParserPropertyTest::assemble);
     }
 
     private static Stream assemble(List<Segment> segments) {
