@@ -164,8 +164,8 @@ public final class SickLMS200 implements ISensor {
     @Override
     public void deactivate() throws InterruptedException {
         if (loop != null && worker != null) {
-            loop.requestClose();
-            if (!loop.awaitFinished(Duration.ofSeconds(4))) {
+            boolean nothingOpen = loop.requestClose();
+            if (!nothingOpen && !loop.awaitFinished(Duration.ofSeconds(4))) {
                 context.logger().warn("LMS200 driver did not finish its close sequence in 4 s");
             }
             worker.stop(Duration.ofSeconds(1));

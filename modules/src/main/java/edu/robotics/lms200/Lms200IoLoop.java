@@ -45,6 +45,7 @@ public final class Lms200IoLoop implements Workers.Worker {
     private final CountDownLatch finished = new CountDownLatch(1);
 
     private volatile boolean closeRequested;
+    private volatile boolean linkUp;
 
     // confined to the loop thread
     private Lms200Driver driver;
@@ -71,9 +72,15 @@ public final class Lms200IoLoop implements Workers.Worker {
         this.healthPeriod = healthPeriod;
     }
 
-    /** Asks the loop to stop the device and end; returns at once. */
-    public void requestClose() {
+    /**
+     * Asks the loop to stop the device and end; returns at once.
+     *
+     * @return true when no link is open, so there is nothing to say to the device and the worker may
+     *         simply be stopped (the loop may be pausing on the clock until its next reconnect attempt)
+     */
+    public boolean requestClose() {
         closeRequested = true;
+        return !linkUp;
     }
 
     /** Waits until the loop has ended; true if it did within {@code timeout}. */
@@ -98,6 +105,7 @@ public final class Lms200IoLoop implements Workers.Worker {
         long closeDeadline = Long.MAX_VALUE;
         while (!driver.isClosed()) {
             long now = clock.nanos();
+            publishHealth(now);
             if ((closeRequested || control.stopRequested()) && closeDeadline == Long.MAX_VALUE) {
                 closeDeadline = now + CLOSE_LIMIT_NANOS;
                 driver.requestClose(now);
@@ -138,7 +146,6 @@ public final class Lms200IoLoop implements Workers.Worker {
             if (driver.nextDeadlineNanos() <= now) {
                 driver.onTick(now);
             }
-            publishHealth(now);
         }
         healthDirty = true;
         publishHealth(clock.nanos());
@@ -152,6 +159,7 @@ public final class Lms200IoLoop implements Workers.Worker {
             driver.onLinkOpenFailed(String.valueOf(e.getMessage()), clock.nanos());
             return;
         }
+        linkUp = true;
         log.info("LMS200 link open: {}", link.description());
         driver.onLinkOpened(link.hasBaudRate(), link.baudRate(), clock.nanos());
     }
@@ -166,6 +174,7 @@ public final class Lms200IoLoop implements Workers.Worker {
 
     private void closeLinkQuietly() {
         if (link != null) {
+            linkUp = false;
             link.close();
             link = null;
         }

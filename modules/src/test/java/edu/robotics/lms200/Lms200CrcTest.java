@@ -2,6 +2,10 @@ package edu.robotics.lms200;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.IntRange;
+import net.jqwik.api.constraints.Size;
 import org.junit.jupiter.api.Test;
 
 class Lms200CrcTest {
@@ -38,5 +42,19 @@ class Lms200CrcTest {
             int stored = (f[len + 4] & 0xFF) | (f[len + 5] & 0xFF) << 8;
             assertThat(Lms200Crc.compute(f, 0, len + 4)).as(v.name()).isEqualTo(stored);
         }
+    }
+
+    @Property(tries = 500)
+    void theEightByteFormMatchesTheSpecsBytewiseAlgorithm(@ForAll @Size(max = 900) byte[] data,
+                                                          @ForAll @IntRange(max = 20) int skip) {
+        int off = Math.min(skip, data.length);
+        int len = data.length - off;
+        assertThat(Lms200Crc.compute(data, off, len)).isEqualTo(Lms200Crc.bytewise(data, off, len));
+    }
+
+    @Test
+    void theBytewiseReferenceMatchesTheSelfTest() {
+        byte[] f = Lms200Vectors.hex("02 00 01 00 31");
+        assertThat(Lms200Crc.bytewise(f, 0, f.length)).isEqualTo(0x1215);
     }
 }
