@@ -20,7 +20,8 @@ import java.util.Set;
  * configuration (77h, in installation mode) only if the unit is not mm or another measuring mode
  * was asked for; set the variant (3Bh) at every start; start continuous output ({@code 20 24}).
  * On a link without a baud rate (TCP) the probing and switching are skipped: the far side owns the
- * serial rate, and the configured rate only serves to estimate wire time.
+ * serial rate. Wire time is then estimated at the rate the status block reports for the scanner's
+ * serial side, or at the configured rate until one was read (a warning tells when they differ).
  *
  * <p>Each request is one exchange: write, wait for the ACK (06h), then for the reply matched by reply
  * code, never by order, so scans arriving in between are still delivered; 92h fails the exchange;
@@ -31,8 +32,9 @@ import java.util.Set;
  *
  * <p>Loss: a link error ({@link #onLinkLost}), a stream that stalls and does not answer a status
  * probe, or an unsolicited power-on message (the device restarted) start detection again; a link
- * that cannot be opened or a detection round nobody answers is retried with a back-off that doubles
- * up to {@link Lms200Settings#reconnectMax()}. The driver never gives up by itself; {@link #requestClose}
+ * that cannot be opened, or a detection round nobody answers (the link then stays open), is retried
+ * with a back-off that doubles up to {@link Lms200Settings#reconnectMax()}. A power-on message seen
+ * while probing (the scanner finished booting) restarts the probe at once. The driver never gives up by itself; {@link #requestClose}
  * stops the stream, restores 9600 Bd and ends in {@link DriverState#CLOSED}.
  *
  * <p>Not thread-safe: one thread calls every method.
@@ -88,7 +90,7 @@ public final class Lms200Driver {
     }
 
     /** Timed waits outside exchanges. */
-    private enum Wait { NONE, REOPEN, SETTLE_AFTER_BAUD }
+    private enum Wait { NONE, REOPEN, SETTLE_AFTER_BAUD, DETECT_AGAIN }
 
     private enum Phase { WAIT_SEND, AWAIT_ACK, AWAIT_REPLY }
 
@@ -145,6 +147,9 @@ public final class Lms200Driver {
     private int probeRounds;
     private BaudRate lastKnownBaud;
     private BaudRate deviceBaud;
+    private boolean switchTried;
+    /** On a link without a rate: the rate the status block reports for the serial side, if read. */
+    private BaudRate farSideBaud;
 
     private MeasuringMode mode = MeasuringMode.MODE_00;
     private ConfigurationBlock configuration;
@@ -272,13 +277,17 @@ public final class Lms200Driver {
             Wait w = waiting;
             waiting = Wait.NONE;
             wakeAt = Long.MAX_VALUE;
-            if (w == Wait.REOPEN) {
-                setState(DriverState.LINK_DOWN, "opening the link");
-                effects.openLink();
-            } else {
-                effects.discardInput();
-                parser.reset();
-                startVerify();
+            switch (w) {
+                case REOPEN -> {
+                    setState(DriverState.LINK_DOWN, "opening the link");
+                    effects.openLink();
+                }
+                case DETECT_AGAIN -> beginDetection();
+                default -> {
+                    effects.discardInput();
+                    parser.reset();
+                    startVerify();
+                }
             }
         }
         if (exchange != null && now >= exchange.deadline) {
@@ -459,8 +468,15 @@ public final class Lms200Driver {
         lastFrameNanos = parser.lastByteNanos();
         noteStatus(t.status());
         Exchange x = exchange;
-        if (t.code() == Lms200Replies.POWER_ON && (x == null || x.step != Step.PROBE)) {
-            deviceRestarted(t);
+        if (t.code() == Lms200Replies.POWER_ON) {
+            if (x != null && x.step == Step.PROBE) {
+                // The scanner just finished booting at the rate being probed (it ignores requests
+                // while booting): probe again now, with fresh tries.
+                effects.info("power-on message received while probing; probing again");
+                startExchange(Step.PROBE, commands.valuesOnRequest(), Lms200Replies.MODE_SWITCH, modeSwitchTimeout());
+            } else {
+                deviceRestarted(t);
+            }
             return;
         }
         if (x == null || position < x.sentPosition) {
@@ -565,6 +581,8 @@ public final class Lms200Driver {
     // ---------------------------------------------------------------- the sequence
 
     private void beginDetection() {
+        switchTried = false;
+        farSideBaud = null;
         Set<BaudRate> order = new LinkedHashSet<>();
         if (linkHasBaud) {
             if (lastKnownBaud != null) {
@@ -610,9 +628,15 @@ public final class Lms200Driver {
         String tried = linkHasBaud ? "no answer at " + probeOrder : "no answer over the link";
         effects.warning(tried + " (" + reason + "; round " + probeRounds + "): is the scanner powered, the port"
                 + " right, the cable a null-modem one and the RS-422 jumper off?");
-        effects.closeLink();
-        linkOpen = false;
-        scheduleReopen(tried + ", round " + probeRounds);
+        // The link stays open: on some robots reopening the port power-cycles the scanner, and a
+        // TCP bridge or the emulator may restart its device on every new connection, so reopening
+        // could keep a slow-booting unit from ever finishing its boot. A power-on message (90h)
+        // during the wait starts detection at once.
+        waiting = Wait.DETECT_AGAIN;
+        wakeAt = now + backoffNanos;
+        setState(DriverState.DETECTING, tried + ", round " + probeRounds + "; probing again in "
+                + backoffNanos / MS + " ms");
+        backoffNanos = Math.min(settings.reconnectMax().toNanos(), backoffNanos * 2);
     }
 
     private void deviceDetected(BaudRate at) {
@@ -629,6 +653,7 @@ public final class Lms200Driver {
     }
 
     private void startSwitchBaud() {
+        switchTried = true;
         BaudRate target = settings.baud();
         // Make sure the adapter can follow before telling the device to switch (spec §23.3/§25).
         if (!effects.setBaudRate(target.bitsPerSecond())) {
@@ -686,8 +711,22 @@ public final class Lms200Driver {
                 lastStatusBlock = s;
                 s.measuringMode().ifPresent(m -> mode = m);
                 if (linkHasBaud && s.baudRate().isPresent() && s.baudRate().get() != deviceBaud) {
+                    // Possible only where the host rate does not matter (a pty, some bridges): trust
+                    // the device and switch it explicitly, once.
                     effects.warning("the status block reports " + s.baudRate().get() + " although the device answers at "
-                            + deviceBaud);
+                            + deviceBaud + " (a link that ignores the rate?)");
+                    deviceBaud = s.baudRate().get();
+                    if (deviceBaud != settings.baud() && !switchTried) {
+                        startSwitchBaud();
+                        return;
+                    }
+                }
+                if (!linkHasBaud && s.baudRate().isPresent()) {
+                    farSideBaud = s.baudRate().get();
+                    if (farSideBaud != settings.baud()) {
+                        effects.warning("the scanner behind " + "the TCP link runs at " + farSideBaud + ", not the configured "
+                                + settings.baud() + "; timestamps use " + farSideBaud);
+                    }
                 }
                 if (s.permanentBaud()) {
                     effects.warning("the device keeps its baud rate over power-on (66h 01h was set; spec §23.2)");
@@ -896,7 +935,10 @@ public final class Lms200Driver {
     // ---------------------------------------------------------------- timing
 
     private int wireBaud() {
-        return linkHasBaud ? linkBaud : settings.baud().bitsPerSecond();
+        if (linkHasBaud) {
+            return linkBaud;
+        }
+        return farSideBaud != null ? farSideBaud.bitsPerSecond() : settings.baud().bitsPerSecond();
     }
 
     private long wireNanos(int bytes) {

@@ -34,6 +34,8 @@ final class DriverBench implements Lms200Driver.Effects {
 
     /** Whether the link behaves like a serial port (true) or TCP (false: no baud, bytes pass unchanged). */
     boolean serial = true;
+    /** False for a serial-looking link that passes bytes whatever the rates (a pty without baud checks). */
+    boolean rateMatters = true;
     int hostBaud = 9600;
     boolean linkOpen;
     boolean pendingOpen;
@@ -116,7 +118,7 @@ final class DriverBench implements Lms200Driver.Effects {
             return;
         }
         byte[] bytes = chunk;
-        if (serial && sentAtBaud != hostBaud) {
+        if (serial && rateMatters && sentAtBaud != hostBaud) {
             bytes = garble(chunk, sentAtBaud);
         }
         for (byte b : bytes) {

@@ -345,11 +345,61 @@ class Lms200DriverTest {
         b.device.powered = false;
         b.start();
         b.run(Duration.ofMinutes(2));
-        assertThat(b.driver.state()).isIn(DriverState.LINK_DOWN, DriverState.DETECTING);
-        assertThat(b.openAttempts.size()).isGreaterThan(5);
+        assertThat(b.driver.state()).isEqualTo(DriverState.DETECTING);
+        assertThat(b.warnings.stream().filter(w -> w.contains("no answer at")).count()).isGreaterThan(5);
+        assertThat(b.openAttempts).hasSize(1); // the link stays open between detection rounds
         b.device.powerOn();
         assertThat(streamingWithin(b, 30_000)).isTrue();
         assertThat(b.driver.health().reconnects()).isZero(); // it never streamed before
+    }
+
+    @Test
+    void detectionRoundsBackOffWhileNobodyAnswers() {
+        DriverBench b = bench(Lms200Settings.defaults());
+        b.device.powered = false;
+        b.start();
+        b.run(Duration.ofSeconds(60));
+        List<String> waits = b.states.stream().filter(s -> s.contains("probing again in")).toList();
+        assertThat(waits.get(0)).endsWith("in 250 ms");
+        assertThat(waits.get(1)).endsWith("in 500 ms");
+        assertThat(waits.get(waits.size() - 1)).endsWith("in 5000 ms");
+    }
+
+    @Test
+    void aSlowBootingDeviceBehindTcpIsFoundWithoutReconnecting() {
+        DriverBench b = bench(Lms200Settings.defaults());
+        b.serial = false;
+        b.device.bootDelayNanos = 4_000 * MS; // longer than a detection round
+        b.device.powered = false;
+        b.device.powerOn(); // a TCP connection powers the emulated scanner on
+        b.start();
+        assertThat(streamingWithin(b, 20_000)).isTrue();
+        assertThat(b.openAttempts).hasSize(1);
+    }
+
+    @Test
+    void aPowerOnMessageWhileProbingProbesAgainAtOnce() {
+        DriverBench b = bench(Lms200Settings.defaults());
+        b.serial = false;
+        b.device.bootDelayNanos = 100 * MS; // booted between two probes
+        b.device.powered = false;
+        b.device.powerOn();
+        b.start();
+        assertThat(streamingWithin(b, 5_000)).isTrue();
+        long messageEnd = 100 * MS + BaudRate.wireNanos(29, 9600); // the 29-byte 90h frame at 9600 Bd
+        // the second probe went out right after the 90h, not at the end of the 300 ms ACK wait
+        assertThat(b.writeTimes.get(1)).isBetween(messageEnd - MS, messageEnd + 5 * MS);
+    }
+
+    @Test
+    void onALinkThatIgnoresTheRateTheStatusBlockDecidesAndTheDeviceIsSwitched() {
+        DriverBench b = bench(Lms200Settings.defaults());
+        b.rateMatters = false; // like a pty without baud checks: the 38400 probe reaches a 9600 device
+        b.start();
+        assertThat(streamingWithin(b, 10_000)).isTrue();
+        assertThat(b.deviceCommands()).containsSubsequence("20 25", "31", "20 40", "31");
+        assertThat(b.device.baud).isEqualTo(38400);
+        assertThat(b.warnings).anyMatch(w -> w.contains("reports 9600 Bd"));
     }
 
     @Test
@@ -396,17 +446,25 @@ class Lms200DriverTest {
     }
 
     @Test
-    void overTcpWireTimeUsesTheConfiguredRate() {
+    void overTcpWireTimeUsesTheRateTheScannerReports() {
+        DriverBench b = bench(Lms200Settings.defaults()); // configured 38400; the scanner behind TCP runs at 9600
+        b.serial = false;
+        b.start();
+        assertThat(b.runUntil(() -> b.scans.size() >= 1, ms(10_000))).isTrue();
+        assertThat(b.warnings).anyMatch(w -> w.contains("runs at 9600 Bd"));
+        LaserRangeScanData s = b.scans.get(0);
+        long arrival = b.driver.health().lastFrameNanos();
+        long expected = arrival - BaudRate.wireNanos(732, 9600) - 2 * ScanConverter.ROTATION_NANOS;
+        assertThat(s.acquisitionNanos()).isEqualTo(expected);
+    }
+
+    @Test
+    void overTcpTheConfiguredRateIsUsedWhenItMatches() {
         DriverBench b = bench(Lms200Settings.defaults().withBaud(BaudRate.B9600));
         b.serial = false;
         b.start();
         assertThat(b.runUntil(() -> b.scans.size() >= 1, ms(10_000))).isTrue();
-        LaserRangeScanData s = b.scans.get(0);
-        MeasuredValues v = b.values.get(0);
-        assertThat(v.count()).isEqualTo(361);
-        long arrival = b.driver.health().lastFrameNanos();
-        long wire = BaudRate.wireNanos(732, 9600);
-        assertThat(s.acquisitionNanos()).isLessThanOrEqualTo(arrival - wire - 2 * ScanConverter.ROTATION_NANOS);
+        assertThat(b.warnings).noneMatch(w -> w.contains("runs at"));
     }
 
     @Test

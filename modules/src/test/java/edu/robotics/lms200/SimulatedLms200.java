@@ -24,6 +24,8 @@ final class SimulatedLms200 {
 
     int baud = 9600;
     boolean powered = true;
+    /** Requests are ignored until the power-on message has gone out (as the emulator does). */
+    boolean booted = true;
     boolean streaming;
     boolean installation;
     int angle = 180;
@@ -103,6 +105,7 @@ final class SimulatedLms200 {
     /** Power on: 9600 Bd, values on request, default variant; the 90h message after the boot delay. */
     void powerOn() {
         powered = true;
+        booted = false;
         baud = 9600;
         streaming = false;
         installation = false;
@@ -112,6 +115,7 @@ final class SimulatedLms200 {
         bench.at(t, () -> {
             if (powered) {
                 send(frame(0x90, type.getBytes(StandardCharsets.US_ASCII)), false);
+                booted = true;
             }
         });
     }
@@ -120,7 +124,7 @@ final class SimulatedLms200 {
 
     /** A host telegram arrived completely; {@code senderBaud} is the rate it was sent at. */
     void receive(byte[] frame, int senderBaud) {
-        if (!powered || senderBaud != baud) {
+        if (!powered || !booted || (senderBaud != baud && bench.rateMatters)) {
             return; // at the wrong rate the UART sees framing errors: the telegram is lost
         }
         if (current != null && current.abortable && !current.aborted) {
