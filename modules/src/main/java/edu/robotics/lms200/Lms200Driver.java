@@ -178,7 +178,7 @@ public final class Lms200Driver {
         this.effects = effects;
         this.commands = new Lms200Commands(settings.address());
         int expected = settings.address() == 0 ? -1 : 0x80 | settings.address();
-        this.parser = new TelegramParser(new ParserEvents(), expected, TelegramParser.DEFAULT_INTER_BYTE_TIMEOUT_NANOS);
+        this.parser = new TelegramParser(new ParserEvents(), expected, settings.interByteTimeout().toNanos());
         this.backoffNanos = settings.reconnectMin().toNanos();
     }
 
@@ -210,6 +210,8 @@ public final class Lms200Driver {
         linkOpen = true;
         linkHasBaud = hasBaud;
         linkBaud = hasBaud ? baud : 0;
+        parser.setInterByteTimeoutNanos((hasBaud ? settings.interByteTimeout() : settings.tcpInterByteTimeout())
+                .toNanos());
         if (closeRequested) {
             finishClose("closed before the device was reached");
             return;
@@ -947,7 +949,7 @@ public final class Lms200Driver {
 
     /** How long an ACK or reply may hide behind a cut-off frame: about two frames' wire time. */
     private long extensionNanos() {
-        return 2 * wireNanos(MAX_FRAME_BYTES) + 2 * TelegramParser.DEFAULT_INTER_BYTE_TIMEOUT_NANOS;
+        return 2 * wireNanos(MAX_FRAME_BYTES) + 2 * parser.interByteTimeoutNanos();
     }
 
     private long replyTimeout() {

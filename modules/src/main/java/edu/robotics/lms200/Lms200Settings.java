@@ -26,11 +26,15 @@ import java.util.Optional;
  *                           {@link Duration#ZERO} = never
  * @param reconnectMin       first back-off after a lost link or an unanswered detection round
  * @param reconnectMax       the back-off doubles up to this
+ * @param interByteTimeout   silence after which the receiver gives up an incomplete frame on a serial
+ *                           line (the LMS pauses at most 14 ms inside a telegram; USB adapters add ~16 ms)
+ * @param tcpInterByteTimeout the same on a TCP link, where bridges and networks add longer gaps
  */
 public record Lms200Settings(BaudRate baud, ScanVariant variant, int address, Optional<MeasuringMode> measuringMode,
                              String password, Duration ackTimeout, Duration replyTimeout, Duration modeSwitchTimeout,
                              Duration configWriteTimeout, int tries, Duration nakPause, Duration baudSettle,
-                             Duration statusInterval, Duration reconnectMin, Duration reconnectMax) {
+                             Duration statusInterval, Duration reconnectMin, Duration reconnectMax,
+                             Duration interByteTimeout, Duration tcpInterByteTimeout) {
 
     public Lms200Settings {
         Objects.requireNonNull(baud, "baud");
@@ -52,6 +56,10 @@ public record Lms200Settings(BaudRate baud, ScanVariant variant, int address, Op
         if (reconnectMin.isNegative() || reconnectMin.isZero() || reconnectMax.compareTo(reconnectMin) < 0) {
             throw new IllegalArgumentException("need 0 < reconnectMin <= reconnectMax");
         }
+        if (interByteTimeout.compareTo(Duration.ofMillis(14)) < 0 || tcpInterByteTimeout.compareTo(interByteTimeout) < 0) {
+            throw new IllegalArgumentException("the inter-byte timeout must be at least 14 ms (TL), the TCP one at least"
+                    + " the serial one");
+        }
     }
 
     /** The spec's defaults: 38400 Bd, 180/0.5 deg, broadcast address, keep the measuring mode. */
@@ -59,52 +67,52 @@ public record Lms200Settings(BaudRate baud, ScanVariant variant, int address, Op
         return new Lms200Settings(BaudRate.B38400, ScanVariant.DEG180_STEP0_50, 0, Optional.empty(),
                 Lms200Commands.DEFAULT_PASSWORD, Duration.ofMillis(300), Duration.ofSeconds(1), Duration.ofSeconds(3),
                 Duration.ofSeconds(15), 3, Duration.ofMillis(50), Duration.ofMillis(300), Duration.ZERO,
-                Duration.ofMillis(250), Duration.ofSeconds(5));
+                Duration.ofMillis(250), Duration.ofSeconds(5), Duration.ofMillis(50), Duration.ofMillis(250));
     }
 
     public Lms200Settings withBaud(BaudRate b) {
         return new Lms200Settings(b, variant, address, measuringMode, password, ackTimeout, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withVariant(ScanVariant v) {
         return new Lms200Settings(baud, v, address, measuringMode, password, ackTimeout, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withAddress(int a) {
         return new Lms200Settings(baud, variant, a, measuringMode, password, ackTimeout, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withMeasuringMode(Optional<MeasuringMode> m) {
         return new Lms200Settings(baud, variant, address, m, password, ackTimeout, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withPassword(String p) {
         return new Lms200Settings(baud, variant, address, measuringMode, p, ackTimeout, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withStatusInterval(Duration d) {
         return new Lms200Settings(baud, variant, address, measuringMode, password, ackTimeout, replyTimeout,
-                modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, d, reconnectMin, reconnectMax);
+                modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, d, reconnectMin, reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withAckTimeout(Duration d) {
         return new Lms200Settings(baud, variant, address, measuringMode, password, d, replyTimeout,
                 modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, reconnectMin,
-                reconnectMax);
+                reconnectMax, interByteTimeout, tcpInterByteTimeout);
     }
 
     public Lms200Settings withReconnect(Duration min, Duration max) {
         return new Lms200Settings(baud, variant, address, measuringMode, password, ackTimeout, replyTimeout,
-                modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, min, max);
+                modeSwitchTimeout, configWriteTimeout, tries, nakPause, baudSettle, statusInterval, min, max, interByteTimeout, tcpInterByteTimeout);
     }
 }

@@ -51,7 +51,7 @@ public final class TelegramParser {
 
     private final Listener listener;
     private final int expectedAddress;
-    private final long interByteTimeoutNanos;
+    private long interByteTimeoutNanos;
 
     private final byte[] buf = new byte[CAPACITY];
     private int start;
@@ -153,6 +153,19 @@ public final class TelegramParser {
         } finally {
             processing = false;
         }
+    }
+
+    /** Changes the inter-byte timeout (a TCP link has longer gaps than a serial line). */
+    public void setInterByteTimeoutNanos(long nanos) {
+        if (nanos <= 0) {
+            throw new IllegalArgumentException("inter-byte timeout must be positive");
+        }
+        interByteTimeoutNanos = nanos;
+    }
+
+    /** The current inter-byte timeout. */
+    public long interByteTimeoutNanos() {
+        return interByteTimeoutNanos;
     }
 
     /** Whether bytes of an incomplete candidate frame are buffered. */

@@ -468,6 +468,30 @@ class Lms200DriverTest {
     }
 
     @Test
+    void onASerialLineAPauseInsideAFrameLongerThanTheTimeoutLosesThatFrame() {
+        DriverBench b = bench(Lms200Settings.defaults());
+        b.device.baud = 38400;
+        b.device.pauseInsideScanNanos = 100 * MS;
+        b.start();
+        streamingWithin(b, 5_000);
+        b.run(Duration.ofSeconds(3));
+        assertThat(b.scans).isEmpty();
+        assertThat(b.driver.health().parserTimeouts()).isPositive();
+    }
+
+    @Test
+    void overTcpTheReceiverToleratesLongerPausesInsideAFrame() {
+        DriverBench b = bench(Lms200Settings.defaults().withBaud(BaudRate.B9600));
+        b.serial = false;
+        b.device.pauseInsideScanNanos = 100 * MS;
+        b.start();
+        streamingWithin(b, 5_000);
+        b.run(Duration.ofSeconds(5));
+        assertThat(b.scans).hasSizeGreaterThanOrEqualTo(4);
+        assertThat(b.driver.health().parserTimeouts()).isZero();
+    }
+
+    @Test
     void aPowerOnMessageWhileStreamingStartsDetectionAgain() {
         DriverBench b = bench(Lms200Settings.defaults());
         b.serial = false;

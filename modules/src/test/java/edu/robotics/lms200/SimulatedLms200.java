@@ -51,6 +51,8 @@ final class SimulatedLms200 {
     int ignoreNext;
     /** Refuse every 3Bh with BB 00. */
     boolean refuseVariant;
+    /** A pause inside every measured-value frame, after its first 160 bytes (a congested bridge). */
+    long pauseInsideScanNanos;
     /** Command codes answered with 92h. */
     final java.util.Set<Integer> rejected = new java.util.HashSet<>();
 
@@ -307,6 +309,9 @@ final class SimulatedLms200 {
         for (int off = 0; off < bytes.length; off += CHUNK) {
             byte[] chunk = Arrays.copyOfRange(bytes, off, Math.min(bytes.length, off + CHUNK));
             t += BaudRate.wireNanos(chunk.length, sentAtBaud);
+            if (abortable && off == 10 * CHUNK) {
+                t += pauseInsideScanNanos;
+            }
             bench.at(t, () -> {
                 if (!tx.aborted && powered) {
                     bench.deliverToHost(chunk, sentAtBaud);
