@@ -52,6 +52,8 @@ public final class SickLMS200 implements ISensor {
     static final String HEALTH_PERIOD = "lms200.health_period_s";
 
     private static final List<String> MODES = List.of("keep", "8m", "16m", "32m");
+    /** How long deactivate() and close() each wait for the close sequence. */
+    private static final Duration CLOSE_WAIT = Duration.ofMillis(250);
 
     private final ByteLinks.Opener opener;
     private final AtomicReference<LaserRangeScanData> newestScan = new AtomicReference<>();
@@ -161,23 +163,29 @@ public final class SickLMS200 implements ISensor {
                 h.badChecksums(), h.junkBytes(), h.reconnects(), h.lastFrameNanos());
     }
 
+    /**
+     * Starts the close sequence (stop the stream, back to 9600 Bd; typically 150-600 ms) and waits a
+     * little for it. The framework's shutdown budget is short, so the sequence may go on after this
+     * returns: the worker finishes it, and an open link holds the JVM's exit off until it has (at
+     * most 3 s, see {@code edu.robotics.io.OpenLinks}).
+     */
     @Override
     public void deactivate() throws InterruptedException {
         if (loop != null && worker != null) {
             boolean nothingOpen = loop.requestClose();
-            if (!nothingOpen && !loop.awaitFinished(Duration.ofSeconds(4))) {
-                context.logger().warn("LMS200 driver did not finish its close sequence in 4 s");
+            if (!nothingOpen && !loop.awaitFinished(CLOSE_WAIT)) {
+                context.logger().debug("LMS200 close sequence continues in the background");
             }
-            worker.stop(Duration.ofSeconds(1));
-            worker = null;
         }
     }
 
     @Override
-    public void close() {
+    public void close() throws InterruptedException {
         if (worker != null) {
-            loop.requestClose();
-            worker.stop(Duration.ofSeconds(4));
+            if (!loop.requestClose()) {
+                loop.awaitFinished(CLOSE_WAIT);
+            }
+            worker.stop(Duration.ofMillis(100));
             worker = null;
         }
     }

@@ -9,7 +9,9 @@ import java.time.Duration;
  * A {@link ByteLink} over a serial port through jSerialComm, 8N1, no flow control. Works with USB
  * adapters, on-board UARTs, Linux pseudo-terminals and symlinks to them. jSerialComm reports a
  * vanished device as a read of -1 while {@code isOpen()} stays true; that becomes
- * {@link LinkLostException}.
+ * {@link LinkLostException}. At JVM shutdown jSerialComm would close every port at once; open links
+ * hold that off (bounded) until their owners have closed them, so drivers can send their last
+ * commands (see {@code OpenLinks}).
  */
 public final class SerialLink implements ByteLink {
     private final SerialPort port;
@@ -40,7 +42,9 @@ public final class SerialLink implements ByteLink {
             throw new IOException("cannot open serial device " + path + " (error " + p.getLastErrorCode()
                     + "; missing, busy or no permission: add yourself to the 'dialout' group)");
         }
-        return new SerialLink(p, path, baud);
+        SerialLink link = new SerialLink(p, path, baud);
+        OpenLinks.opened(link, true);
+        return link;
     }
 
     @Override
@@ -108,6 +112,7 @@ public final class SerialLink implements ByteLink {
         if (!closed) {
             closed = true;
             port.closePort();
+            OpenLinks.closed(this);
         }
     }
 }

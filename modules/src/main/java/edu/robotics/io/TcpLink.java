@@ -9,7 +9,10 @@ import java.net.SocketException;
 import java.net.SocketTimeoutException;
 import java.time.Duration;
 
-/** A {@link ByteLink} over a TCP connection (serial-to-TCP bridge, emulator, MobileSim). */
+/**
+ * A {@link ByteLink} over a TCP connection (serial-to-TCP bridge, emulator, MobileSim). An open link
+ * holds JVM shutdown off (bounded) until its owner closed it (see {@code OpenLinks}).
+ */
 public final class TcpLink implements ByteLink {
     private final Socket socket;
     private final InputStream in;
@@ -30,7 +33,9 @@ public final class TcpLink implements ByteLink {
         try {
             s.setTcpNoDelay(true);
             s.connect(new InetSocketAddress(host, port), (int) Math.max(1, connectTimeout.toMillis()));
-            return new TcpLink(s, "tcp://" + host + ":" + port);
+            TcpLink link = new TcpLink(s, "tcp://" + host + ":" + port);
+            OpenLinks.opened(link, false);
+            return link;
         } catch (IOException e) {
             s.close();
             throw e;
@@ -108,5 +113,6 @@ public final class TcpLink implements ByteLink {
         } catch (IOException ignored) {
             // closing a socket that is already broken: nothing left to release
         }
+        OpenLinks.closed(this);
     }
 }

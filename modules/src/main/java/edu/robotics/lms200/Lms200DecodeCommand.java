@@ -33,8 +33,9 @@ import picocli.CommandLine.Spec;
  * fixes it, decoding starts with mode 00h and follows the F4h, F7h and B1h telegrams in the capture.
  */
 @Command(name = "decode", mixinStandardHelpOptions = true,
-        description = {"Decode a raw LMS200 byte capture (device to host): one JSON object per telegram,",
-            "then {\"summary\":{...}}. FILE - reads standard input."})
+        description = {"Decode a raw LMS200 capture into JSON lines.",
+            "Reads bytes the scanner sent (FILE, or - for standard input) and prints one JSON object per telegram,"
+                + " then {\"summary\":{...}}."})
 public final class Lms200DecodeCommand implements Callable<Integer> {
     private static final HexFormat HEX = HexFormat.of().withUpperCase();
 
