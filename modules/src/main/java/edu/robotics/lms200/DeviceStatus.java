@@ -8,8 +8,10 @@ package edu.robotics.lms200;
  */
 public record DeviceStatus(int raw) {
 
-    /** Severity, bits 2..0. */
+    /** How bad the device says things are: status bits 2..0 (5..7 are reserved). */
     public enum Severity { OK, INFO, WARNING, ERROR, FATAL, RESERVED }
+
+    /** Severity, bits 2..0. */
 
     public Severity severity() {
         int s = raw & 0x07;
