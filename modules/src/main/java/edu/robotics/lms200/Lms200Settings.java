@@ -19,7 +19,8 @@ import java.util.Optional;
  * @param replyTimeout       how long to wait for an ordinary reply after the ACK
  * @param modeSwitchTimeout  reply timeout for 20h mode and baud switches (TL: up to 3 s)
  * @param configWriteTimeout reply timeout for a 77h configuration write (an EEPROM cycle)
- * @param tries              attempts per request (retries + 1 would be 4; SICK drivers use 3 tries)
+ * @param tries              attempts per request: the first and the spec's 3 retries (§21, §25); the
+ *                           LMS can miss a request during a mirror rotation
  * @param nakPause           wait after a NAK before sending again (TL: at least 30 ms)
  * @param baudSettle         wait after a baud change before talking again (spec: 250-500 ms)
  * @param statusInterval     how often to poll the status block while streaming (interrupts one scan),
@@ -66,7 +67,7 @@ public record Lms200Settings(BaudRate baud, ScanVariant variant, int address, Op
     public static Lms200Settings defaults() {
         return new Lms200Settings(BaudRate.B38400, ScanVariant.DEG180_STEP0_50, 0, Optional.empty(),
                 Lms200Commands.DEFAULT_PASSWORD, Duration.ofMillis(300), Duration.ofSeconds(1), Duration.ofSeconds(3),
-                Duration.ofSeconds(15), 3, Duration.ofMillis(50), Duration.ofMillis(300), Duration.ZERO,
+                Duration.ofSeconds(15), 4, Duration.ofMillis(50), Duration.ofMillis(300), Duration.ZERO,
                 Duration.ofMillis(250), Duration.ofSeconds(5), Duration.ofMillis(50), Duration.ofMillis(250));
     }
 
