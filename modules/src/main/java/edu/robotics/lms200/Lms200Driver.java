@@ -165,6 +165,7 @@ public final class Lms200Driver {
     private long statusPollAt = Long.MAX_VALUE;
     private long now;
 
+    private boolean everStreamed;
     private boolean lostSinceStreaming;
     private long retries;
     private long scans;
@@ -237,9 +238,7 @@ public final class Lms200Driver {
         }
         linkOpen = false;
         linkLosses++;
-        if (state == DriverState.STREAMING || state == DriverState.CONFIGURING) {
-            lostSinceStreaming = true;
-        }
+        lostSinceStreaming = everStreamed;
         exchange = null;
         events.clear();
         parser.reset();
@@ -801,6 +800,7 @@ public final class Lms200Driver {
                     reconnects++;
                     lostSinceStreaming = false;
                 }
+                everStreamed = true;
                 backoffNanos = settings.reconnectMin().toNanos();
                 stallDeadline = now + stallTimeoutNanos();
                 statusPollAt = settings.statusInterval().isZero() ? Long.MAX_VALUE
@@ -891,9 +891,7 @@ public final class Lms200Driver {
 
     /** The device stopped answering while the link is up: look for it again, first at {@code likelyBaud}. */
     private void deviceLost(BaudRate likelyBaud, String reason) {
-        if (state == DriverState.STREAMING || lostSinceStreaming) {
-            lostSinceStreaming = true;
-        }
+        lostSinceStreaming = everStreamed;
         if (state == DriverState.STREAMING) {
             linkLosses++;
         }
