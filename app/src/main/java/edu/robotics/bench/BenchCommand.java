@@ -38,6 +38,7 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new McapFigures());
         all.add(new DetectorFigures());
         all.add(new ArcosFigures());
+        all.add(new Lms200Figures());
         return all;
     }
 
