@@ -86,7 +86,8 @@ public final class ObjectAdvisor implements IAdviser {
     public void declareParameters(ParameterDeclarations p) {
         p.realAbove("visit_radius_m", 0.5, 0, 100, "an object with a landmark within this distance counts as"
                 + " visited, metres");
-        p.real("standoff_m", 0.4, 0, 10, "gap left between the robot's centre and the object's surface, metres");
+        // 0.6 m: a P3AT's corners sweep a 0.40 m radius when it turns in place, so it can still turn away
+        p.real("standoff_m", 0.6, 0, 10, "gap left between the robot's centre and the object's surface, metres");
         p.realAbove("gate_m", 0.3, 0, 10, "largest distance between detections of the same object, metres");
         p.integer("confirm_hits", 3, 1, 30, "detections needed within the confirmation window before approaching");
         p.integer("confirm_window", 5, 1, 30, "confirmation window, scans");

@@ -22,7 +22,8 @@ import java.util.Set;
 
 /**
  * Random wandering (the paper's example adviser): straight legs and turns of random length, with
- * two reflexes that make it usable on a real robot: a pressed bumper backs up and turns away, and an
+ * two reflexes that make it usable on a real robot: a pressed bumper backs up and turns away (at a
+ * high priority, so it also frees a task of another adviser that drove into something), and an
  * obstacle ahead (sonar or laser, when present) ends a forward leg with a turn. All motion is
  * emitted as built-in drive tasks; the adviser never commands the base itself.
  */
@@ -36,7 +37,9 @@ public final class RandomWalkAdviser implements IAdviser {
     private double obstacleMm;
     private double freshness;
     private int priority;
+    private int escapePriority;
     private Task forwardLeg;
+    private Task escape;
     private long lastBumpNanos = Long.MIN_VALUE;
 
     @Override
@@ -48,6 +51,8 @@ public final class RandomWalkAdviser implements IAdviser {
         p.realAbove("obstacle_mm", 600, 0, 10_000, "an obstacle closer than this ahead ends a forward leg, mm");
         p.realAbove("sensor_max_age_s", 1, 0, 60, "sonar, laser or bumper data older than this is ignored, s");
         p.integer("priority", 1, -1000, 1000, "priority of the wandering tasks (low: anything purposeful wins)");
+        p.integer("escape_priority", 100, -1000, 1000, "priority of backing away after a bumper press (high: it"
+                + " interrupts any task that drove into something)");
         p.optionalInteger("seed", Long.MIN_VALUE, Long.MAX_VALUE, "random seed, for repeatable runs");
     }
 
@@ -66,6 +71,7 @@ public final class RandomWalkAdviser implements IAdviser {
         obstacleMm = p.real("obstacle_mm");
         freshness = p.real("sensor_max_age_s") * 1e9;
         priority = (int) p.integer("priority");
+        escapePriority = (int) p.integer("escape_priority");
         random = p.optionalInteger("seed").isPresent() ? new Random(p.optionalInteger("seed").getAsLong()) : new Random();
     }
 
@@ -78,17 +84,18 @@ public final class RandomWalkAdviser implements IAdviser {
     public Plan advise(AdviserContext ctx) {
         long now = ctx.nowNanos();
         Optional<Post<BumperState>> bump = ctx.space().latest(BumperState.KEY);
-        if (bump.isPresent() && bump.get().value().anyPressed() && now - bump.get().timeNanos() < freshness
+        boolean escaping = escape != null && ctx.activeTasks().contains(escape);
+        if (!escaping && bump.isPresent() && bump.get().value().anyPressed() && now - bump.get().timeNanos() < freshness
                 && bump.get().timeNanos() != lastBumpNanos) {
             lastBumpNanos = bump.get().timeNanos();
             BumperState b = bump.get().value();
             // back away from the side that was hit, then turn away from it
             double back = b.front() != 0 ? -150 : 150;
-            Task escape = Tasks.sequence(new DriveForTask(back, 0, Duration.ofMillis(1000)),
+            escape = Tasks.sequence(new DriveForTask(back, 0, Duration.ofMillis(1000)),
                     new DriveForTask(0, randomSign() * turnRate, seconds(minLeg, maxLeg)));
             forwardLeg = null;
             context.logger().info("bumper pressed (front {}, rear {}): backing up", b.front(), b.rear());
-            return Plan.of(priority, escape);
+            return Plan.of(escapePriority, escape);
         }
         List<Task> mine = ctx.activeTasks();
         if (!mine.isEmpty()) {

@@ -182,9 +182,9 @@ class ObjectAdvisorTest {
             assertThat(m.radiusM()).isCloseTo(0.15, within(1e-9));
             assertThat(m.label()).isEqualTo("cylinder");
         });
-        // stopped about the standoff (0.4 m) before the surface, on the line from the start
+        // stopped about the standoff (0.6 m) before the surface, on the line from the start
         // (the drive task stops within its 100 mm arrival tolerance)
-        assertThat(base.x).isBetween(2450.0 - 110, 2450.0 + 10);
+        assertThat(base.x).isBetween(2250.0 - 110, 2250.0 + 10);
         assertThat(base.y).isCloseTo(0, within(50.0));
         assertThat(base.v).isZero();
     }

@@ -126,7 +126,7 @@ class ObjectApproachLoopTest {
             assertThat(visited.get(1).radiusM()).isCloseTo(0.15, within(0.02));
             // and the robot ended in front of the second one, the standoff before its surface
             double d = Math.hypot(base.x / 1000 - 4, base.y / 1000 - 1);
-            assertThat(d).isBetween(0.15 + 0.4 - 0.01, 0.15 + 0.4 + 0.12);
+            assertThat(d).isBetween(0.15 + 0.6 - 0.01, 0.15 + 0.6 + 0.12);
         }
     }
 }
