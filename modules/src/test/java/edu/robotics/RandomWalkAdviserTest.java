@@ -86,6 +86,48 @@ class RandomWalkAdviserTest {
         }
     }
 
+    /** A purposeful adviser that drives forward at priority 20 and never gives up. */
+    public static final class Persistent implements edu.robotics.framework.IAdviser {
+        final edu.robotics.framework.task.Task push = new edu.robotics.framework.motion.DriveForTask(300, 0,
+                Duration.ofHours(1));
+        edu.robotics.framework.AdviserContext last;
+
+        @Override
+        public void configure(edu.robotics.framework.ModuleContext context) {
+        }
+
+        @Override
+        public edu.robotics.framework.task.Plan advise(edu.robotics.framework.AdviserContext ctx) {
+            last = ctx;
+            return ctx.activeTasks().isEmpty() && ctx.stateOf(push) == edu.robotics.framework.task.TaskState.UNKNOWN
+                    ? edu.robotics.framework.task.Plan.of(20, push) : edu.robotics.framework.task.Plan.none();
+        }
+    }
+
+    @Test
+    void aBumpFreesTheRobotFromAnotherAdvisersTaskOnceAPress() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        Persistent persistent = new Persistent();
+        try (TestSystem sys = TestSystem.builder().adviser(persistent).adviser(new RandomWalkAdviser())
+                .parameter("RandomWalkAdviser.seed", "5")
+                .actuator(Resource.DRIVE, DriveActuator.class, drive).build()) {
+            sys.advance(Duration.ofMillis(500));
+            assertThat(drive.last()[0]).isEqualTo(300.0);
+            // the bumper stays pressed for several status packets: one escape, not one per packet
+            for (int i = 0; i < 5; i++) {
+                sys.post(BumperState.KEY, new BumperState(0b01000, 0, 5, 5, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+            }
+            assertThat(persistent.last.stateOf(persistent.push))
+                    .isEqualTo(edu.robotics.framework.task.TaskState.INTERRUPTED);
+            assertThat(drive.last()[0]).isEqualTo(-150.0);
+            long escapes = sys.space().history(edu.robotics.framework.data.TaskEvent.KEY).stream()
+                    .filter(p -> p.value().adviser().equals("RandomWalkAdviser") && p.value().state().equals("COMMITTED"))
+                    .count();
+            assertThat(escapes).isEqualTo(1);
+        }
+    }
+
     @Test
     void anObstacleAheadOnSonarTurnsInsteadOfDrivingOn() throws Exception {
         RecordingDrive drive = new RecordingDrive();
