@@ -9,10 +9,16 @@ import edu.robotics.framework.runtime.SystemPlan;
 import edu.robotics.framework.runtime.config.ConfigError;
 import edu.robotics.framework.runtime.config.ConfigFile;
 import edu.robotics.framework.runtime.config.InvalidConfigurationException;
+import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.runtime.schedule.ThreadScheduler;
+import edu.robotics.recording.FlightRecorder;
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.StringJoiner;
 import java.util.concurrent.Callable;
 import org.slf4j.LoggerFactory;
@@ -43,6 +49,16 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--duration", paramLabel = "SECONDS",
             description = "stop by itself after this many seconds (default: run until stopped)")
     Double duration;
+
+    @Option(names = "--record", paramLabel = "FILE.mcap",
+            description = "record every post to the space (scans, poses, objects, tasks, health) into this MCAP file;"
+                    + " the file is finished on shutdown, also on SIGINT/SIGTERM")
+    Path record;
+
+    @Option(names = "--record-laser-mount", paramLabel = "X_MM,Y_MM,HEADING_DEG", defaultValue = "160,0,0",
+            description = "laser position on the robot for the recorded base_link->laser transform"
+                    + " (default: ${DEFAULT-VALUE}, the P3AT mounting)")
+    String laserMount;
 
     @Option(names = "--log-level", paramLabel = "LEVEL", defaultValue = "INFO",
             description = "log level: ERROR, WARN, INFO, DEBUG or TRACE (default: ${DEFAULT-VALUE})")
@@ -80,14 +96,44 @@ public final class RunCommand implements Callable<Integer> {
             plan.finder().close();
             return 0;
         }
+        Pose2D mount;
+        try {
+            mount = parseMount(laserMount);
+        } catch (IllegalArgumentException e) {
+            err.println("robot: --record-laser-mount: " + e.getMessage());
+            err.flush();
+            return 2;
+        }
         RobotSystem system = new RobotSystem(plan, new ThreadScheduler());
-        system.installShutdownHook();
+        RecorderShutdown recorder = null;
+        if (record == null) {
+            system.installShutdownHook();
+        } else {
+            // One hook does both, in order: RobotSystem.stop() first (motors stop, the last posts are made),
+            // then the recorder writes what is queued and finishes the file. Two separate hooks would run
+            // concurrently in no defined order and could cut the file before the final posts.
+            recorder = new RecorderShutdown(system);
+            Runtime.getRuntime().addShutdownHook(recorder.hook);
+        }
         try {
             system.start();
         } catch (StartupException e) {
             err.println("robot: " + e.getMessage());
             err.flush();
             return 1;
+        }
+        if (recorder != null) {
+            try {
+                recorder.start(FlightRecorder.start(system.space(), system.scheduler().clock(), record,
+                        recorderOptions(mount)));
+            } catch (IOException e) {
+                err.println("robot: cannot record to " + record + ": " + e.getMessage());
+                err.flush();
+                system.stop();
+                recorder.removeHook();
+                return 1;
+            }
+            LoggerFactory.getLogger("robot.recorder").info("recording every post to {}", record);
         }
         if (duration != null) {
             if (!system.awaitStop(Duration.ofMillis(Math.round(duration * 1000)))) {
@@ -96,7 +142,78 @@ public final class RunCommand implements Callable<Integer> {
         } else {
             system.awaitStop(Duration.ofDays(36500));
         }
+        if (recorder != null) {
+            recorder.run();
+            recorder.removeHook();
+            if (recorder.failed) {
+                return 1;
+            }
+        }
         return 0;
+    }
+
+    private FlightRecorder.Options recorderOptions(Pose2D mount) throws IOException {
+        Map<String, String> meta = new LinkedHashMap<>();
+        meta.put("config", config.toString());
+        meta.put("robot_version", Main.version());
+        return FlightRecorder.Options.DEFAULT.withLaserMount(mount).withMetadata(meta)
+                .withAttachment(config.getFileName().toString(), Files.readAllBytes(config));
+    }
+
+    static Pose2D parseMount(String text) {
+        String[] parts = text.split(",");
+        if (parts.length != 3) {
+            throw new IllegalArgumentException("expected X_MM,Y_MM,HEADING_DEG (e.g. 160,0,0), got '" + text + "'");
+        }
+        try {
+            return new Pose2D(Double.parseDouble(parts[0].trim()), Double.parseDouble(parts[1].trim()),
+                    Math.toRadians(Double.parseDouble(parts[2].trim())));
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("expected three numbers X_MM,Y_MM,HEADING_DEG, got '" + text + "'");
+        }
+    }
+
+    /** Stops the system, then finishes the recording: from the shutdown hook or from the main thread. */
+    private static final class RecorderShutdown implements Runnable {
+        final RobotSystem system;
+        final Thread hook = new Thread(this, "robot-shutdown");
+        private volatile FlightRecorder recorder;
+        volatile boolean failed;
+
+        RecorderShutdown(RobotSystem system) {
+            this.system = system;
+        }
+
+        void start(FlightRecorder r) {
+            recorder = r;
+        }
+
+        @Override
+        public synchronized void run() {
+            system.stop();
+            try {
+                system.awaitStop(Duration.ofSeconds(30)); // stop() returns at once if another thread is stopping
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+            FlightRecorder r = recorder;
+            if (r != null) {
+                try {
+                    r.close();
+                } catch (IOException | RuntimeException e) {
+                    failed = true;
+                    LoggerFactory.getLogger("robot.recorder").error("recording {} failed: {}", r.file(), e.toString());
+                }
+            }
+        }
+
+        void removeHook() {
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException ignored) {
+                // the JVM is already shutting down: the hook runs (harmlessly: both steps are idempotent)
+            }
+        }
     }
 
     private static void setLogLevel(String level) {
