@@ -1,0 +1,79 @@
+import json
+import math
+import subprocess
+import sys
+
+from tools import foxglove, import_carmen, plot, recording
+from tools.tests.conftest import REPO
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def cylinder_scan(k=0):
+    """A wall 3 m ahead with a 0.15 m cylinder 1.5 m ahead, LMS200 geometry."""
+    step = math.radians(0.5)
+    ranges, states = [], []
+    for i in range(361):
+        a = -math.pi / 2 + i * step
+        r = 3.0 / math.cos(a) if math.cos(a) > 0.2 else 0
+        # ray-circle intersection, centre (1.5, 0), radius 0.15
+        b = 1.5 * math.cos(a)
+        disc = b * b - (1.5 ** 2 - 0.15 ** 2)
+        if disc >= 0 and b > 0:
+            r = min(r, b - math.sqrt(disc)) if r else b - math.sqrt(disc)
+        ranges.append(int(round(r * 1000)))
+        states.append("VALID" if r > 0 else "NO_ECHO")
+    return foxglove.Scan(1_000_000_000 + k, -math.pi / 2, step, ranges, states, scan_counter=k)
+
+
+def test_the_scan_figure_isolates_the_cylinder_as_a_segment(tmp_path):
+    fig, segs = plot.scan_figure(cylinder_scan())
+    out = tmp_path / "scan.png"
+    fig.savefig(out)
+    assert out.read_bytes().startswith(PNG)
+    # the cylinder subtends 2 * asin(0.15 / 1.5) = 11.5 deg: about 23 readings at 0.5 deg, around index 180
+    cyl = [s for s in segs if s[0] <= 180 <= s[1]]
+    assert len(cyl) == 1 and 21 <= cyl[0][1] - cyl[0][0] + 1 <= 25
+
+
+def write_run(path):
+    with recording.RecordingWriter(path) as w:
+        for k in range(10):
+            t = 1_000_000_000 + k * 200_000_000
+            w.transform("robot/pose", t, foxglove.Transform(t, "world", "base_link", foxglove.Pose(100.0 * k, 0, 0)))
+            w.scan("laser/scan", t, cylinder_scan(k))
+        scene = {"deletions": [], "entities": [{"frame_id": "world", "id": "object-0", "metadata": [],
+                 "cylinders": [{"pose": {"position": {"x": 1.5, "y": 0, "z": 0.25}}, "size": {"x": 0.3, "y": 0.3,
+                                                                                             "z": 0.5}}]}]}
+        ch = w.channel("objects/vectors", foxglove.SCENE_UPDATE, {"type": "object"})
+        w.write(ch, 2_000_000_000, json.dumps(scene).encode())
+        ch = w.channel("landmarks/object-0", "edu.robotics.framework.data.MapLandmark", {"type": "object"})
+        w.write(ch, 2_100_000_000, json.dumps({"id": "object-0", "x_m": 1.5, "y_m": 0.0, "radius_m": 0.15,
+                                               "label": "cylinder", "visited_nanos": 5}).encode())
+
+
+def test_a_run_is_read_with_its_trajectory_objects_and_landmarks(tmp_path):
+    path = tmp_path / "run.mcap"
+    write_run(path)
+    run = recording.read_run(path)
+    assert len(run.scans) == 10 and len(run.poses) == 10
+    assert run.objects[0][1][0].radius_m == 0.15
+    assert run.landmarks == {"object-0": (1.5, 0.0, 0.15)}
+    out = tmp_path / "run.png"
+    plot.run_figure(run).savefig(out)
+    assert out.read_bytes().startswith(PNG)
+
+
+def test_plot_commands_write_pngs_and_reject_a_bad_index(carmen_log, tmp_path):
+    mcap = tmp_path / "run.mcap"
+    import_carmen.convert(carmen_log, mcap)
+    for args in (["scan", str(mcap), str(tmp_path / "s.png"), "--index", "-1"],
+                 ["run", str(mcap), str(tmp_path / "r.png"), "--every", "1"]):
+        r = subprocess.run([sys.executable, "-m", "tools", "plot", *args], cwd=REPO, capture_output=True, text=True,
+                           timeout=60)
+        assert r.returncode == 0, r.stderr
+    assert (tmp_path / "s.png").read_bytes().startswith(PNG)
+    assert (tmp_path / "r.png").read_bytes().startswith(PNG)
+    r = subprocess.run([sys.executable, "-m", "tools", "plot", "scan", str(mcap), str(tmp_path / "x.png"),
+                        "--index", "9"], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "outside 0..4" in r.stderr
