@@ -1,0 +1,36 @@
+package edu.robotics.replay;
+
+import edu.robotics.DCS;
+import edu.robotics.framework.ManualClock;
+import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.Pose2D;
+import edu.robotics.recording.FlightRecorder;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.time.Duration;
+
+/** Recordings made in the tests by the flight recorder itself, from posts on a manual clock. */
+public final class FlightRecordings {
+    private FlightRecordings() {
+    }
+
+    /**
+     * {@code scans} scans, 200 ms apart and acquired 5 ms before their post, each preceded by a robot
+     * pose 20 mm further along x; scan k has all ranges 1000 + k mm.
+     */
+    public static Path straightRun(Path file, int scans) throws IOException {
+        ManualClock clock = new ManualClock();
+        DCS space = new DCS(clock, 10);
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, FlightRecorder.Options.DEFAULT)) {
+            for (int k = 0; k < scans; k++) {
+                space.post("base", Pose2D.ROBOT_POSE, new Pose2D(20.0 * k, 0, 0));
+                int[] r = new int[361];
+                java.util.Arrays.fill(r, 1000 + k);
+                space.post("laser", LaserRangeScanData.KEY, LaserRangeScanData.builder().scanCounter(k)
+                        .acquisitionNanos(clock.nanos() - 5_000_000).rangesMm(r).build());
+                clock.advance(Duration.ofMillis(200));
+            }
+        }
+        return file;
+    }
+}
