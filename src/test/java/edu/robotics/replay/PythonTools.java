@@ -1,0 +1,72 @@
+package edu.robotics.replay;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Assumptions;
+
+/**
+ * Runs {@code python -m tools ...} with the repository's venv ({@code .venv}, made by
+ * {@code run-tests}); skips the calling test, saying why, when the venv or its packages are missing.
+ */
+public final class PythonTools {
+    private final Path root;
+    private final Path python;
+
+    private PythonTools(Path root, Path python) {
+        this.root = root;
+        this.python = python;
+    }
+
+    /** The repository root (surefire sets {@code robot.repo.root}). */
+    public static Path repoRoot() {
+        return Path.of(System.getProperty("robot.repo.root", System.getProperty("user.dir")));
+    }
+
+    public static PythonTools require() throws IOException, InterruptedException {
+        Path root = repoRoot();
+        Path python = root.resolve(".venv/bin/python");
+        Assumptions.assumeTrue(Files.isExecutable(python), "no venv Python at " + python
+                + " (python3 -m venv .venv && .venv/bin/pip install -r requirements.txt)");
+        PythonTools t = new PythonTools(root, python);
+        String[] r = t.run("-c", "import mcap, numpy, matplotlib");
+        Assumptions.assumeTrue(r[0].equals("0"), "the venv lacks the tools' packages: " + r[2]);
+        return t;
+    }
+
+    /** Runs {@code python -m tools args...}; fails the test on a non-zero exit. */
+    public String tools(String... args) throws IOException, InterruptedException {
+        List<String> all = new ArrayList<>(List.of("-m", "tools"));
+        all.addAll(List.of(args));
+        String[] r = run(all.toArray(String[]::new));
+        if (!r[0].equals("0")) {
+            throw new AssertionError("python -m tools " + String.join(" ", args) + " exited " + r[0] + ": " + r[2]);
+        }
+        return r[1];
+    }
+
+    private String[] run(String... args) throws IOException, InterruptedException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(python.toString());
+        cmd.addAll(List.of(args));
+        Path out = Files.createTempFile("tools-", ".out");
+        Path err = Files.createTempFile("tools-", ".err");
+        try {
+            Process p = new ProcessBuilder(cmd).directory(root.toFile()).redirectOutput(out.toFile())
+                    .redirectError(err.toFile()).start();
+            if (!p.waitFor(180, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                throw new AssertionError("timed out: " + cmd);
+            }
+            return new String[] {Integer.toString(p.exitValue()), Files.readString(out, StandardCharsets.UTF_8),
+                    Files.readString(err, StandardCharsets.UTF_8)};
+        } finally {
+            Files.deleteIfExists(out);
+            Files.deleteIfExists(err);
+        }
+    }
+}
