@@ -259,6 +259,9 @@ public final class FlightRecorder implements AutoCloseable {
             return;
         }
         long logTime = encoding.epochNanos(post.timeNanos());
+        if (post.value() instanceof DeviceBytes raw) {
+            logTime = encoding.epochNanos(raw.timeNanos()); // the time of the read, not of the post
+        }
         if (post.value() instanceof LaserRangeScanData scan && mountedFrames.add(scan.frameId())) {
             writeMount(scan.frameId(), logTime);
         }
@@ -270,23 +273,24 @@ public final class FlightRecorder implements AutoCloseable {
     private void writeMount(String frame, long logTime) throws IOException {
         FoxgloveFrameTransform mount = new FoxgloveFrameTransform(logTime, PostEncoding.BASE_FRAME, frame,
                 options.laserMount(), 0);
-        int channel = channel(TRANSFORM_TOPIC_PREFIX + frame, Pose2D.class, "recorder");
+        int channel = channel(TRANSFORM_TOPIC_PREFIX + frame, Pose2D.class, "recorder", Map.of());
         writer.write(channel, logTime, logTime, mount.encode());
         recorded.incrementAndGet();
     }
 
     private int channel(Post<?> post) throws IOException {
-        return channel(post.key().name(), post.key().type(), post.source());
+        Map<String, String> extra = post.value() instanceof DeviceBytes raw ? Map.of("device", raw.device()) : Map.of();
+        return channel(post.key().name(), post.key().type(), post.source(), extra);
     }
 
-    private int channel(String topic, Class<?> type, String source) throws IOException {
+    private int channel(String topic, Class<?> type, String source, Map<String, String> extra) throws IOException {
         ChannelKey key = new ChannelKey(topic, type, source);
         Integer id = channels.get(key);
         if (id != null) {
             return id;
         }
         PostEncoding.SchemaSpec spec = PostEncoding.schemaFor(type);
-        Integer schema = schemas.get(spec.name());
+        Integer schema = spec.name().isEmpty() ? Integer.valueOf(0) : schemas.get(spec.name());
         if (schema == null) {
             schema = writer.registerSchema(spec.name(), spec.encoding(), spec.data());
             schemas.put(spec.name(), schema);
@@ -294,6 +298,7 @@ public final class FlightRecorder implements AutoCloseable {
         Map<String, String> meta = new LinkedHashMap<>(spec.metadata());
         meta.put("source", source);
         meta.put("java_type", type.getName());
+        meta.putAll(extra);
         id = writer.registerChannel(topic, spec.messageEncoding(), schema, meta);
         channels.put(key, id);
         return id;

@@ -25,7 +25,8 @@ import java.util.Map;
  * {@code foxglove.FrameTransform} ({@code world} to {@code base_link} for {@code robot/pose}),
  * detected objects as {@code foxglove.SceneUpdate} cylinders. Every other value is JSON (snake_case
  * field names): records field by field with a JSON Schema generated from their components, a few
- * known classes by hand, and anything else as its {@code toString()}.
+ * known classes by hand, and anything else as its {@code toString()}. {@link DeviceBytes} are written
+ * as they are, on a schemaless channel.
  *
  * <p>Timestamps inside messages are on the Unix epoch: clock times of the recorded system plus the
  * clock's epoch offset. Numeric time fields of records ({@code time_nanos} and the like) stay raw
@@ -48,7 +49,8 @@ public final class PostEncoding {
     /**
      * The schema of a channel.
      *
-     * @param name     schema name ({@code foxglove.LaserScan}, a Java class name, or {@value #TEXT_SCHEMA})
+     * @param name     schema name ({@code foxglove.LaserScan}, a Java class name, {@value #TEXT_SCHEMA}, or
+     *                 {@code ""} for a schemaless channel)
      * @param encoding schema encoding ({@code jsonschema})
      * @param data     schema text
      * @param messageEncoding the channel's message encoding ({@code json})
@@ -91,6 +93,9 @@ public final class PostEncoding {
             return new SchemaSpec(FoxgloveSceneUpdate.SCHEMA_NAME, FoxgloveSceneUpdate.SCHEMA_ENCODING,
                     FoxgloveSceneUpdate.schemaData(), FoxgloveSceneUpdate.MESSAGE_ENCODING, Map.of());
         }
+        if (type == DeviceBytes.class) {
+            return new SchemaSpec("", "", null, DeviceBytes.MESSAGE_ENCODING, Map.of());
+        }
         if (type == SonarReadings.class) {
             return json(type.getName(), SONAR_SCHEMA);
         }
@@ -121,6 +126,9 @@ public final class PostEncoding {
         }
         if (v instanceof MapVectors objects) {
             return FoxgloveSceneUpdate.encode(objects, epochNanos(objects.acquisitionNanos()), style);
+        }
+        if (v instanceof DeviceBytes bytes) {
+            return bytes.data();
         }
         if (v instanceof SonarReadings sonar) {
             return sonar(sonar);

@@ -169,6 +169,22 @@ class FlightRecorderTest {
         assertThat(body.get("disc_heading_rad").get(1).asDouble()).isEqualTo(0.87);
     }
 
+    @Test
+    void deviceBytesGoOnASchemalessChannelAtTheTimeOfTheRead() throws Exception {
+        Path file = dir.resolve("raw.mcap");
+        byte[] bytes = {0x02, (byte) 0x80, 0x06, 0x00};
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, FlightRecorder.Options.DEFAULT)) {
+            clock.advance(Duration.ofMillis(50));
+            space.post("lms200", DeviceBytes.key("lms200"), new DeviceBytes("lms200", bytes, 30_000_000));
+        }
+        McapMessage m = messages(file, "lms200/raw").get(0);
+        assertThat(m.schema()).isNull();
+        assertThat(m.channel().messageEncoding()).isEqualTo("application/octet-stream");
+        assertThat(m.channel().metadata()).containsEntry("device", "lms200");
+        assertThat(m.data()).isEqualTo(bytes);
+        assertThat(m.logTime()).isEqualTo(clock.epochOffsetNanos() + 30_000_000);
+    }
+
     /** A value whose encoding throws. */
     record Unencodable(int x) {
         @Override
