@@ -10,6 +10,8 @@ import sys
 COMMANDS = {
     "import-carmen": ("import_carmen", "CARMEN laser logs (FLASER, ROBOTLASER1) to MCAP, poses included"),
     "plot": ("plot", "PNG of a scan (second derivative, breakpoints) or a top view of a run"),
+    "record": ("record", "an LMS200 (serial port, TCP, or the emulator) to MCAP: raw bytes and scans"),
+    "replay": ("replay", "MCAP to LMS200 telegrams on a serial port, pty or TCP"),
 }
 
 
