@@ -36,6 +36,8 @@ public final class BenchCommand implements Callable<Integer> {
         List<FigureSource> all = new ArrayList<>();
         all.add(new FrameworkFigures());
         all.add(new McapFigures());
+        all.add(new DetectorFigures());
+        all.add(new ArcosFigures());
         return all;
     }
 
