@@ -226,6 +226,27 @@ public final class RecordedScans implements Closeable {
         return null;
     }
 
+    /**
+     * The laser mounting recorded for a laser frame: the first {@code foxglove.FrameTransform} on
+     * {@code transforms/<frame>} (our recorder and the tools write it), if any.
+     */
+    public Optional<Pose2D> laserMount(String frame) {
+        String topic = "transforms/" + frame;
+        if (reader.channelsOnTopic(topic).isEmpty()) {
+            return Optional.empty();
+        }
+        try {
+            for (McapMessage m : reader.messages(MessageFilter.all().topics(topic))) {
+                if (m.schema() != null && m.schema().name().equals(FoxgloveFrameTransform.SCHEMA_NAME)) {
+                    return Optional.of(FoxgloveFrameTransform.decode(m.data()).pose());
+                }
+            }
+        } catch (MessageDecodeException | UncheckedIOException e) {
+            return Optional.empty();
+        }
+        return Optional.empty();
+    }
+
     /** The topics and schemas of the file, for messages: {@code topic (schema)}. */
     public List<String> describeTopics() {
         List<String> out = new ArrayList<>();
