@@ -1,0 +1,126 @@
+package edu.robotics;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
+
+import edu.robotics.framework.ParameterSpec;
+import edu.robotics.framework.SensorSchedule;
+import edu.robotics.framework.data.DeviceHealth;
+import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.runtime.StartupException;
+import edu.robotics.framework.runtime.params.DeclarationCollector;
+import edu.robotics.framework.testkit.TestSystem;
+import edu.robotics.lms200.TcpFakeLms200;
+import java.time.Duration;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.locks.LockSupport;
+import java.util.function.BooleanSupplier;
+import org.junit.jupiter.api.Test;
+
+class SickLMS200Test {
+
+    private static Map<String, ParameterSpec> declared() {
+        DeclarationCollector c = new DeclarationCollector("SickLMS200");
+        new SickLMS200().declareParameters(c);
+        assertThat(c.problems()).isEmpty();
+        return c.specs();
+    }
+
+    @Test
+    void declaresItsParametersWithRangesAndUnits() {
+        Map<String, ParameterSpec> p = declared();
+        assertThat(p).containsKeys("lms200.port", "lms200.baud", "lms200.variant", "lms200.address",
+                "lms200.upside_down", "lms200.frame_id", "lms200.measuring_mode", "lms200.password",
+                "lms200.status_interval_s", "lms200.health_period_s");
+        assertThat(p.get("lms200.port").required()).isTrue();
+        assertThat(p.get("lms200.baud").choices()).containsExactly("9600", "19200", "38400", "500000");
+        assertThat(p.get("lms200.baud").defaultValue()).isEqualTo("38400");
+        assertThat(p.get("lms200.baud").description()).contains("Bd");
+        assertThat(p.get("lms200.variant").choices())
+                .containsExactlyInAnyOrder("180/1", "180/0.5", "100/1", "100/0.5", "100/0.25");
+        assertThat(p.get("lms200.variant").defaultValue()).isEqualTo("180/0.5");
+        assertThat(p.get("lms200.address").max()).isEqualTo(127);
+        assertThat(p.get("lms200.status_interval_s").description()).contains("seconds");
+    }
+
+    @Test
+    void isAPassiveSensorDrivenByItsSignal() {
+        assertThat(new SickLMS200().schedule().kind()).isEqualTo(SensorSchedule.Kind.SIGNAL);
+    }
+
+    @Test
+    void aMalformedPortStringFailsStartUpNamingTheParameter() {
+        assertThatThrownBy(() -> TestSystem.builder().sensor(new SickLMS200())
+                .parameter("lms200.port", "tcp://localhost").build())
+                .isInstanceOf(StartupException.class)
+                .hasMessageContaining("lms200.port").hasMessageContaining("tcp://host:port");
+    }
+
+    @Test
+    void anUnknownBaudRateIsRefusedWithTheChoices() {
+        assertThatThrownBy(() -> TestSystem.builder().sensor(new SickLMS200())
+                .parameter("lms200.port", "/dev/ttyUSB0").parameter("lms200.baud", "57600").build())
+                .hasMessageContaining("lms200.baud").hasMessageContaining("38400");
+    }
+
+    @Test
+    void aBadPasswordFailsStartUp() {
+        assertThatThrownBy(() -> TestSystem.builder().sensor(new SickLMS200())
+                .parameter("lms200.port", "/dev/ttyUSB0").parameter("lms200.password", "short").build())
+                .hasMessageContaining("lms200.password");
+    }
+
+    @Test
+    void anAbsentDeviceDoesNotStopTheSystem() throws Exception {
+        try (TestSystem sys = TestSystem.builder().sensor(new SickLMS200())
+                .parameter("lms200.port", "/dev/does-not-exist-lms200").build()) {
+            assertThat(eventually(sys, () -> sys.latest(DeviceHealth.key("lms200"))
+                    .map(h -> h.state().contains("cannot open")).orElse(false))).isTrue();
+            DeviceHealth h = sys.latest(DeviceHealth.key("lms200")).orElseThrow();
+            assertThat(h.connected()).isFalse();
+            assertThat(h.state()).startsWith("link down");
+        }
+    }
+
+    /** Delivers the module's signals (time stands still) until the condition holds; real-time bound. */
+    private static boolean eventually(TestSystem sys, BooleanSupplier cond) {
+        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
+        while (System.nanoTime() < deadline) {
+            sys.runUntilIdle();
+            if (cond.getAsBoolean()) {
+                return true;
+            }
+            LockSupport.parkNanos(5_000_000L);
+        }
+        return cond.getAsBoolean();
+    }
+
+    @Test
+    void postsScansAndHealthFromTheDevice() throws Exception {
+        try (TcpFakeLms200 device = new TcpFakeLms200()) {
+            try (TestSystem sys = TestSystem.builder().sensor(new SickLMS200())
+                    .parameter("lms200.port", device.endpoint())
+                    .parameter("lms200.frame_id", "front_laser")
+                    .parameter("lms200.upside_down", "true").build()) {
+                assertThat(eventually(sys, () -> sys.latest(LaserRangeScanData.KEY).isPresent()
+                        && sys.latest(DeviceHealth.key("lms200")).map(DeviceHealth::connected).orElse(false)))
+                        .isTrue();
+                LaserRangeScanData s = sys.latest(LaserRangeScanData.KEY).orElseThrow();
+                assertThat(s.frameId()).isEqualTo("front_laser");
+                assertThat(s.count()).isEqualTo(361);
+                assertThat(s.rangeMm(0)).isEqualTo(1000);
+                assertThat(Math.toDegrees(s.startAngleRad())).isCloseTo(-90, within(1e-9));
+                assertThat(s.timeIncrementNanos()).isNegative(); // mirrored: time runs against the index
+                DeviceHealth h = sys.latest(DeviceHealth.key("lms200")).orElseThrow();
+                assertThat(h.device()).isEqualTo("lms200");
+                assertThat(h.state()).startsWith("streaming");
+                assertThat(h.frames()).isPositive();
+                assertThat(sys.space().latest(LaserRangeScanData.KEY).orElseThrow().source()).isEqualTo("SickLMS200");
+            }
+            List<String> r = device.received();
+            assertThat(r.get(r.size() - 1)).isEqualTo("20 25"); // the stream was stopped at shutdown
+        }
+    }
+}
