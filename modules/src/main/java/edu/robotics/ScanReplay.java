@@ -11,6 +11,7 @@ import edu.robotics.framework.Space;
 import edu.robotics.framework.data.DeviceHealth;
 import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.lms200.MeasuringMode;
 import edu.robotics.replay.RecordedScans;
 import edu.robotics.replay.ReplayTimeline;
 import java.io.IOException;
@@ -34,8 +35,12 @@ import org.slf4j.Logger;
  *
  * <p>Messages that do not decode are counted and skipped; progress and the counts are posted as
  * {@link DeviceHealth} under {@code health/replay} (frames = messages posted, bad_checksums = corrupt
- * messages, reconnects = completed loops; state {@code playing}, then {@code finished} or
- * {@code damaged}).
+ * messages or rejected telegrams, junk_bytes = raw bytes outside intact telegrams, reconnects =
+ * completed loops; state {@code playing}, then {@code finished} or {@code damaged}).
+ *
+ * <p>With {@code source=raw} the scans come from the recorded LMS200 bytes ({@code lms200/raw}) through
+ * the driver's own parser and converter (measuring mode 00h), so a replay exercises the real
+ * parser, corrupt bytes and all.
  */
 public final class ScanReplay implements ISensor {
 
@@ -74,8 +79,11 @@ public final class ScanReplay implements ISensor {
         p.real("speed", 1.0, 0, 1000, "replay speed: 1 = real time, 2 = twice as fast, 0 = as fast as possible"
                 + " (one scan per tick)");
         p.bool("loop", false, "start again from the beginning at the end of the recording");
-        p.choice("source", "scans", List.of("scans"), "what to replay: decoded scans (foxglove.LaserScan or"
-                + " sensor_msgs/msg/LaserScan)");
+        p.choice("source", "scans", List.of("scans", "raw"), "what to replay: decoded scans (foxglove.LaserScan or"
+                + " sensor_msgs/msg/LaserScan), or the raw LMS200 bytes through the driver's parser");
+        p.string("raw_topic", "lms200/raw", "topic of the raw LMS200 bytes (source raw)");
+        p.integer("raw_baud", 38400, 9600, 500_000, "line rate the raw bytes were recorded at, Bd (source raw: for"
+                + " the acquisition times)");
         p.string("scan_topic", "", "topic of the scans in the recording (empty: the file's only laser-scan topic,"
                 + " or laser/scan)");
         p.string("pose_topic", Pose2D.ROBOT_POSE.name(), "topic of the robot pose (foxglove.FrameTransform) in the"
@@ -99,7 +107,10 @@ public final class ScanReplay implements ISensor {
         healthPeriodNanos = Math.round(p.real("health_period_s") * 1e9);
         Path file = Path.of(p.string("file"));
         try {
-            recording = RecordedScans.open(file, p.string("scan_topic"), p.string("pose_topic"));
+            recording = p.string("source").equals("raw")
+                    ? RecordedScans.openRaw(file, p.string("raw_topic"), p.string("pose_topic"),
+                            new RecordedScans.RawSettings("laser", (int) p.integer("raw_baud"), MeasuringMode.MODE_00))
+                    : RecordedScans.open(file, p.string("scan_topic"), p.string("pose_topic"));
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException("ScanReplay.file (" + p.origin("file") + "): no such recording: "
                     + file.toAbsolutePath(), e);
@@ -113,7 +124,8 @@ public final class ScanReplay implements ISensor {
             log.warn("{} has no topic {}: replaying scans without poses (topics: {})", file, p.string("pose_topic"),
                     recording.describeTopics());
         }
-        log.info("replaying {} from {}{} at {}", recording.scanTopic(), file,
+        log.info("replaying {}{} from {}{} at {}", recording.scanTopic(),
+                recording.isRaw() ? " (raw LMS200 bytes through the driver's parser)" : "", file,
                 recording.poseTopic().isEmpty() ? "" : " with poses from " + recording.poseTopic(),
                 timeline.asFastAsPossible() ? "full speed" : timeline.speed() + "x real time");
     }
@@ -219,7 +231,8 @@ public final class ScanReplay implements ISensor {
             log.warn("{} corrupt messages skipped so far; last: {}", recording.corrupt(), recording.lastCorruption());
         }
         reportedCorrupt = recording.corrupt();
-        space.post(HEALTH, new DeviceHealth(DEVICE, !finished, state, posted, recording.corrupt(), 0, loops,
+        space.post(HEALTH, new DeviceHealth(DEVICE, !finished, state, posted, recording.corrupt(), recording.junkBytes(),
+                loops,
                 lastPostNanos));
         nextHealthNanos = now + healthPeriodNanos;
     }

@@ -60,17 +60,58 @@ public final class RecordedScans implements Closeable {
     private final McapReader reader;
     private final String scanTopic;
     private final String poseTopic;
+    private final RawSettings raw;
+    private RecordedTelegrams telegrams;
     private Iterator<McapMessage> messages;
     private long corrupt;
     private String damage;
     private String lastCorruption = "";
 
-    private RecordedScans(Path file, McapReader reader, String scanTopic, String poseTopic) {
+    /**
+     * How raw LMS200 bytes are turned into scans.
+     *
+     * @param frameId frame of the scans
+     * @param baud    the line rate the bytes travelled at (for the acquisition times)
+     * @param mode    the unit's measuring mode (00h unless it was configured otherwise)
+     */
+    public record RawSettings(String frameId, int baud, edu.robotics.lms200.MeasuringMode mode) {
+    }
+
+    private RecordedScans(Path file, McapReader reader, String scanTopic, String poseTopic, RawSettings raw) {
         this.file = file;
         this.reader = reader;
         this.scanTopic = scanTopic;
         this.poseTopic = poseTopic;
+        this.raw = raw;
         rewind();
+    }
+
+    /**
+     * Opens a recording to replay its raw LMS200 bytes through the driver's parser.
+     *
+     * @param rawTopic  the topic of the bytes ({@code lms200/raw})
+     * @param poseTopic as for {@link #open}
+     * @throws IllegalArgumentException if the file has no such topic
+     */
+    public static RecordedScans openRaw(Path file, String rawTopic, String poseTopic, RawSettings settings)
+            throws IOException {
+        if (!Files.isRegularFile(file)) {
+            throw new NoSuchFileException(file.toString(), null, "no such recording");
+        }
+        McapReader reader = McapReader.open(file);
+        try {
+            if (reader.channelsOnTopic(rawTopic).isEmpty()) {
+                List<String> topics = new ArrayList<>();
+                reader.channels().values().forEach(c -> topics.add(c.topic()));
+                throw new IllegalArgumentException(file + " has no raw-byte topic " + rawTopic + "; its topics: "
+                        + (topics.isEmpty() ? "none" : String.join(", ", new LinkedHashSet<>(topics))));
+            }
+            String poses = poseTopic.isEmpty() || reader.channelsOnTopic(poseTopic).isEmpty() ? "" : poseTopic;
+            return new RecordedScans(file, reader, rawTopic, poses, settings);
+        } catch (RuntimeException e) {
+            reader.close();
+            throw e;
+        }
     }
 
     /**
@@ -98,7 +139,7 @@ public final class RecordedScans implements Closeable {
                             + ", expected " + FoxgloveFrameTransform.SCHEMA_NAME);
                 }
             }
-            return new RecordedScans(file, reader, scans, poses);
+            return new RecordedScans(file, reader, scans, poses, null);
         } catch (RuntimeException e) {
             reader.close();
             throw e;
@@ -161,14 +202,24 @@ public final class RecordedScans implements Closeable {
         return poseTopic;
     }
 
-    /** Messages that did not decode so far (all passes). */
+    /** Messages that did not decode so far (raw bytes: telegrams rejected), all passes. */
     public long corrupt() {
-        return corrupt;
+        return corrupt + (telegrams == null ? 0 : telegrams.corrupt()) + corruptBefore;
+    }
+
+    /** Bytes of raw recordings that belonged to no intact telegram (0 for decoded scans). */
+    public long junkBytes() {
+        return (telegrams == null ? 0 : telegrams.junkBytes()) + junkBefore;
+    }
+
+    /** Whether scans come from raw device bytes. */
+    public boolean isRaw() {
+        return raw != null;
     }
 
     /** The last decoding problem, for logs; {@code ""} if none. */
     public String lastCorruption() {
-        return lastCorruption;
+        return telegrams != null && !telegrams.lastProblem().isEmpty() ? telegrams.lastProblem() : lastCorruption;
     }
 
     /** Where the file is damaged, if the stream ended early because of it. */
@@ -176,8 +227,18 @@ public final class RecordedScans implements Closeable {
         return Optional.ofNullable(damage);
     }
 
+    private long corruptBefore;
+    private long junkBefore;
+
     /** Starts again from the first message (for looping). */
     public void rewind() {
+        if (raw != null) {
+            if (telegrams != null) {
+                corruptBefore += telegrams.corrupt();
+                junkBefore += telegrams.junkBytes();
+            }
+            telegrams = new RecordedTelegrams(raw.frameId(), raw.baud(), raw.mode());
+        }
         MessageFilter filter = poseTopic.isEmpty() ? MessageFilter.all().topics(scanTopic)
                 : MessageFilter.all().topics(scanTopic, poseTopic);
         messages = reader.messages(filter).iterator();
@@ -186,9 +247,22 @@ public final class RecordedScans implements Closeable {
     /** The next scan or pose, or {@code null} at the end of the recording (or at damage). */
     public Event next() {
         while (true) {
+            if (telegrams != null) {
+                ScanEvent parsed = telegrams.poll();
+                if (parsed != null) {
+                    return parsed;
+                }
+            }
             McapMessage m;
             try {
                 if (!messages.hasNext()) {
+                    if (telegrams != null) {
+                        telegrams.finish();
+                        ScanEvent last = telegrams.poll();
+                        if (last != null) {
+                            return last;
+                        }
+                    }
                     return null;
                 }
                 m = messages.next();
@@ -212,6 +286,10 @@ public final class RecordedScans implements Closeable {
 
     private Event decode(McapMessage m) {
         String schema = m.schema() == null ? "" : m.schema().name();
+        if (raw != null && m.topic().equals(scanTopic)) {
+            telegrams.feed(m.data(), m.logTime());
+            return null; // the scans it completed come out of the queue
+        }
         if (m.topic().equals(scanTopic)) {
             LaserRangeScanData scan = switch (schema) {
                 case FoxgloveLaserScan.SCHEMA_NAME -> FoxgloveLaserScan.decode(m.data());
