@@ -41,6 +41,8 @@ public final class McapScanFormat implements ScanSourceFormat {
             return new Source(RecordedScans.open(file, "", Pose2D.ROBOT_POSE.name()), problems);
         } catch (IllegalArgumentException e) {
             throw new IOException(e.getMessage(), e);
+        } catch (IOException e) {
+            throw new IOException(file + ": not a readable MCAP recording: " + e.getMessage(), e);
         }
     }
 

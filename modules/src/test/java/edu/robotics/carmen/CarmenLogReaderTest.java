@@ -116,7 +116,8 @@ class CarmenLogReaderTest {
     @Test
     void binaryFileIsRefusedNamingTheKnownFormats(@TempDir Path dir) throws Exception {
         Path file = dir.resolve("blob.bin");
-        Files.write(file, new byte[] {(byte) 0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n', 0, 1, 2});
+        // not the MCAP magic: recordings are a registered format (edu.robotics.replay.McapScanFormat)
+        Files.write(file, new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 1, 2});
 
         assertThatThrownBy(() -> ScanSources.open(file, (a, b) -> { }))
                 .isInstanceOf(IOException.class).hasMessageContaining("carmen");

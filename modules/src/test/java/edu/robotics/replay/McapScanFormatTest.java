@@ -99,6 +99,15 @@ class McapScanFormatTest {
     }
 
     @Test
+    void aFileWithTheMagicButNoRecordingIsAnErrorNamingTheFile() throws Exception {
+        Path file = dir.resolve("blob.mcap");
+        java.nio.file.Files.write(file, new byte[] {(byte) 0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n', 0, 1, 2});
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> ScanSources.open(file, (a, b) -> { }))
+                .isInstanceOf(java.io.IOException.class).hasMessageContaining("blob.mcap")
+                .hasMessageContaining("not a readable MCAP recording");
+    }
+
+    @Test
     void aCorruptMessageIsReportedAndSkipped() throws Exception {
         Path file = SyntheticRecording.foxglove(dir.resolve("bad.mcap"), 4, 1);
         List<String> problems = new ArrayList<>();
