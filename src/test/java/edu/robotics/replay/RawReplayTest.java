@@ -98,6 +98,25 @@ class RawReplayTest {
     }
 
     @Test
+    void detectReadsTheRawBytesOfAFileWithoutDecodedScans() throws Exception {
+        Path rawOnly = dir.resolve("raw-only.mcap");
+        try (McapReader r = McapReader.open(fixture()); McapWriter w = McapWriter.create(rawOnly, McapWriter.Options.DEFAULT)) {
+            int channel = w.registerChannel("lms200/raw", "application/octet-stream", 0, Map.of("device", "lms200"));
+            for (McapMessage m : r.messages(edu.robotics.mcap.MessageFilter.all().topics("lms200/raw"))) {
+                w.write(channel, m.logTime(), m.publishTime(), m.data());
+            }
+        }
+        int scans = 0;
+        try (edu.robotics.scanfile.ScanSource s = edu.robotics.scanfile.ScanSources.open(rawOnly, (a, b) -> { })) {
+            for (var rec = s.next(); rec.isPresent(); rec = s.next()) {
+                assertThat(rec.get().scan().count()).isEqualTo(361);
+                scans++;
+            }
+        }
+        assertThat(scans).isEqualTo(15);
+    }
+
+    @Test
     void aFileWithoutRawBytesIsRefusedNamingItsTopics() throws Exception {
         Path file = FlightRecordings.straightRun(dir.resolve("scans.mcap"), 2);
         org.assertj.core.api.Assertions.assertThatThrownBy(() -> ReplayHarness.replay(file)

@@ -2,6 +2,7 @@ package edu.robotics.replay;
 
 import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.lms200.MeasuringMode;
 import edu.robotics.mcap.McapFormat;
 import edu.robotics.scanfile.ProblemSink;
 import edu.robotics.scanfile.ScanRecord;
@@ -19,10 +20,15 @@ import java.util.Optional;
  * the scans of the file's laser-scan topic ({@code foxglove.LaserScan} JSON or ROS 2
  * {@code sensor_msgs/msg/LaserScan} CDR), each with the laser's world pose when the file has robot
  * poses on {@code robot/pose}: the newest pose logged at or before the scan, composed with the
- * mounting on {@code transforms/<frame>} (identity when absent). Accepts files that start with the
- * MCAP magic.
+ * mounting on {@code transforms/<frame>} (identity when absent). A file without decoded scans but
+ * with raw LMS200 bytes on {@code lms200/raw} is read through the LMS200 driver's parser (38400 Bd,
+ * measuring mode 00h). Accepts files that start with the MCAP magic.
  */
 public final class McapScanFormat implements ScanSourceFormat {
+    /** Topic of raw LMS200 bytes, read when the file has no decoded scans. */
+    static final String RAW_TOPIC = "lms200/raw";
+    /** Line rate assumed for raw bytes (the acquisition times subtract the wire time). */
+    static final int RAW_BAUD = 38400;
 
     @Override
     public String name() {
@@ -39,8 +45,14 @@ public final class McapScanFormat implements ScanSourceFormat {
     public ScanSource open(Path file, ProblemSink problems) throws IOException {
         try {
             return new Source(RecordedScans.open(file, "", Pose2D.ROBOT_POSE.name()), problems);
-        } catch (IllegalArgumentException e) {
-            throw new IOException(e.getMessage(), e);
+        } catch (IllegalArgumentException noScans) {
+            // no decoded scans: the raw LMS200 bytes, if the file has them, through the driver's parser
+            try {
+                return new Source(RecordedScans.openRaw(file, RAW_TOPIC, Pose2D.ROBOT_POSE.name(),
+                        new RecordedScans.RawSettings("laser", RAW_BAUD, MeasuringMode.MODE_00)), problems);
+            } catch (IllegalArgumentException noRaw) {
+                throw new IOException(noScans.getMessage() + "; nor raw bytes on " + RAW_TOPIC, noScans);
+            }
         } catch (IOException e) {
             throw new IOException(file + ": not a readable MCAP recording: " + e.getMessage(), e);
         }
