@@ -9,6 +9,7 @@ import sys
 # command -> (module, help); modules are imported only when their command runs
 COMMANDS = {
     "import-carmen": ("import_carmen", "CARMEN laser logs (FLASER, ROBOTLASER1) to MCAP, poses included"),
+    "mission-report": ("mission", "how a simulated IED mission went: landmarks against the ground truth"),
     "plot": ("plot", "PNG of a scan (second derivative, breakpoints) or a top view of a run"),
     "record": ("record", "an LMS200 (serial port, TCP, or the emulator) to MCAP: raw bytes and scans"),
     "replay": ("replay", "MCAP to LMS200 telegrams on a serial port, pty or TCP"),

@@ -1,5 +1,6 @@
 package edu.robotics;
 
+import edu.robotics.approach.ApproachCorridor;
 import edu.robotics.approach.ApproachPoint;
 import edu.robotics.approach.ObjectTracker;
 import edu.robotics.approach.TrackedObject;
@@ -11,6 +12,7 @@ import edu.robotics.framework.ParameterDeclarations;
 import edu.robotics.framework.Parameters;
 import edu.robotics.framework.Post;
 import edu.robotics.framework.Space;
+import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.MapLandmark;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
@@ -59,6 +61,7 @@ public final class ObjectAdvisor implements IAdviser {
     private Duration timeout;
     private int maxAttempts;
     private long retryDelayNanos;
+    private ApproachCorridor corridor;
 
     private long lastVectorsSequence = -1;
     private boolean reportedLaserFrame;
@@ -72,7 +75,13 @@ public final class ObjectAdvisor implements IAdviser {
         long retryAtNanos = Long.MIN_VALUE;
         boolean abandoned;
         boolean visited;
+        boolean blocked;
     }
+
+    /** Margin on each side of the robot in the corridor check, mm. */
+    private static final double CORRIDOR_MARGIN_MM = 60;
+    /** A scan older than this says nothing about the way ahead. */
+    private static final long SCAN_MAX_AGE_NANOS = 1_000_000_000L;
 
     /** The approach task this adviser proposed last, and whom it is for. */
     private record Approach(Task task, TrackedObject target, String landmarkId) {
@@ -97,6 +106,11 @@ public final class ObjectAdvisor implements IAdviser {
         p.realAbove("speed_mm_s", 300, 0, 5000, "cruise speed of the approach, mm/s");
         p.realAbove("arrival_tolerance_mm", 100, 0, 10_000, "how close to the approach point counts as arrived, mm");
         p.realAbove("timeout_s", 60, 0, 86_400, "longest one approach may take, s");
+        p.bool("check_corridor", true, "approach only when the latest laser scan shows the straight way to the"
+                + " approach point free (as wide as the robot); otherwise wait until the robot has moved");
+        p.realAbove("robot_width_m", 0.505, 0, 10, "width of the robot for the corridor check, metres (P3AT: 0.505)");
+        p.real("laser_x_mm", 160, -10_000, 10_000, "laser position forward of the robot centre, mm (for the corridor"
+                + " check; as ObjectSensor.laser_x_mm)");
     }
 
     @Override
@@ -118,6 +132,9 @@ public final class ObjectAdvisor implements IAdviser {
         timeout = Duration.ofNanos(Math.round(p.real("timeout_s") * 1e9));
         maxAttempts = (int) p.integer("max_attempts");
         retryDelayNanos = Math.round(p.real("retry_delay_s") * 1e9);
+        corridor = p.bool("check_corridor")
+                ? new ApproachCorridor(p.real("robot_width_m") * 500 + CORRIDOR_MARGIN_MM, p.real("laser_x_mm"), 0)
+                : null;
         log = context.logger();
     }
 
@@ -148,6 +165,7 @@ public final class ObjectAdvisor implements IAdviser {
             return Plan.none();
         }
         List<MapLandmark> landmarks = landmarks(context.space());
+        LaserRangeScanData scan = freshScan(context.space(), now);
         TrackedObject target = null;
         double best = Double.POSITIVE_INFINITY;
         for (TrackedObject t : tracker.confirmed()) {
@@ -160,7 +178,7 @@ public final class ObjectAdvisor implements IAdviser {
                 continue;
             }
             double d = robot.distanceToMm(t.xM() * 1000, t.yM() * 1000);
-            if (d < best) {
+            if (d < best && !blocked(t, a, robot, scan)) {
                 best = d;
                 target = t;
             }
@@ -170,6 +188,35 @@ public final class ObjectAdvisor implements IAdviser {
         }
         current = approach(target, robot, context.space());
         return Plan.of(priority, current.task(), timeout);
+    }
+
+    /** The newest laser scan if it is recent enough to judge the way ahead, else null. */
+    private LaserRangeScanData freshScan(Space view, long now) {
+        if (corridor == null) {
+            return null;
+        }
+        return view.latest(LaserRangeScanData.KEY).filter(p -> now - p.timeNanos() <= SCAN_MAX_AGE_NANOS)
+                .map(Post::value).orElse(null);
+    }
+
+    /** Whether the straight way to this object's approach point is blocked in the latest scan (logged on change). */
+    private boolean blocked(TrackedObject t, Attempts a, Pose2D robot, LaserRangeScanData scan) {
+        if (scan == null) {
+            return false;
+        }
+        ApproachPoint point = ApproachPoint.of(robot.xMm(), robot.yMm(), t.xM() * 1000, t.yM() * 1000,
+                t.radiusM() * 1000, standoffMm, toleranceMm);
+        if (point == null) {
+            return false;
+        }
+        double obstacle = corridor.firstObstacleMm(scan, robot, point.xMm(), point.yMm());
+        boolean isBlocked = !Double.isNaN(obstacle);
+        if (isBlocked && !a.blocked) {
+            log.info(String.format(Locale.ROOT, "the way to object %d at (%.2f, %.2f) m is blocked %.2f m ahead;"
+                    + " waiting for a clear line", t.id(), t.xM(), t.yM(), obstacle / 1000));
+        }
+        a.blocked = isBlocked;
+        return isBlocked;
     }
 
     private void ingestVectors(Space view) {

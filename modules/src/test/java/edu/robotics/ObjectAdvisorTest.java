@@ -157,6 +157,45 @@ class ObjectAdvisorTest {
         return taskEvents.stream().filter(e -> e.adviser().equals("ObjectAdvisor") && e.state().equals(state)).count();
     }
 
+    /** A laser scan (laser 160 mm ahead of the base) seeing a wall across the way at {@code wallXMm} (laser frame). */
+    private void wallScan(double wallXMm) {
+        int n = 361;
+        int[] r = new int[n];
+        for (int i = 0; i < n; i++) {
+            double a = Math.toRadians(-90 + 0.5 * i);
+            double c = Math.cos(a);
+            r[i] = c > 0.05 ? (int) Math.min(8000, wallXMm / c) : 8000;
+        }
+        sys.post(edu.robotics.framework.data.LaserRangeScanData.KEY, edu.robotics.framework.data.LaserRangeScanData
+                .builder().rangesMm(r).scanCounter(scanCounter).acquisitionNanos(sys.clock().nanos()).build());
+    }
+
+    @Test
+    void aConfirmedObjectBehindAWallIsNotApproachedUntilTheWayIsClear() throws Exception {
+        start();
+        for (int i = 0; i < 3; i++) {
+            wallScan(1000);
+            scan(3, 0);
+        }
+        for (int i = 0; i < 20; i++) {
+            wallScan(1000);
+            step();
+        }
+        assertThat(events("COMMITTED")).isZero();
+        assertThat(base.commands).isZero();
+        // the wall is gone (a door opened, or the robot moved): the approach starts
+        sys.post(edu.robotics.framework.data.LaserRangeScanData.KEY, edu.robotics.framework.data.LaserRangeScanData
+                .builder().rangesMm(new int[361]).states(allNoEcho()).acquisitionNanos(sys.clock().nanos()).build());
+        steps(2);
+        assertThat(events("COMMITTED")).isEqualTo(1);
+    }
+
+    private static edu.robotics.framework.data.RangeState[] allNoEcho() {
+        edu.robotics.framework.data.RangeState[] s = new edu.robotics.framework.data.RangeState[361];
+        java.util.Arrays.fill(s, edu.robotics.framework.data.RangeState.NO_ECHO);
+        return s;
+    }
+
     @Test
     void objectSeenOnceIsNotChased() throws Exception {
         start();

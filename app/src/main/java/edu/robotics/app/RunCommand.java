@@ -60,8 +60,8 @@ public final class RunCommand implements Callable<Integer> {
                     + " (default: ${DEFAULT-VALUE}, the P3AT mounting)")
     String laserMount;
 
-    @Option(names = "--log-level", paramLabel = "LEVEL", defaultValue = "INFO",
-            description = "log level: ERROR, WARN, INFO, DEBUG or TRACE (default: ${DEFAULT-VALUE})")
+    @Option(names = "--log-level", paramLabel = "LEVEL",
+            description = "log level: ERROR, WARN, INFO, DEBUG or TRACE (default: INFO, from logback.xml)")
     String logLevel;
 
     @Override
@@ -73,7 +73,9 @@ public final class RunCommand implements Callable<Integer> {
             spec.commandLine().usage(err);
             return 2;
         }
-        setLogLevel(logLevel);
+        if (logLevel != null) {
+            setLogLevel(logLevel);
+        }
         SystemPlan plan;
         try {
             plan = new SystemAssembler(RunCommand.class.getClassLoader()).assemble(ConfigFile.read(config));
