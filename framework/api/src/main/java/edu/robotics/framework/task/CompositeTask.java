@@ -34,6 +34,40 @@ abstract class CompositeTask implements Task {
         return requirements;
     }
 
+    /**
+     * Starts every child (for the compositions that run their children at the same time) and marks
+     * them running in {@code running}.
+     */
+    protected void startAll(TaskContext context, boolean[] running) throws Exception {
+        for (int i = 0; i < children.size(); i++) {
+            running[i] = true;
+            children.get(i).start(context);
+        }
+    }
+
+    /**
+     * Ends, as interrupted, every child still marked running; every one gets its {@code end} even if
+     * an earlier one throws, and the first exception is rethrown afterwards.
+     */
+    protected void interruptRunning(TaskContext context, boolean[] running) throws Exception {
+        Exception first = null;
+        for (int i = 0; i < children.size(); i++) {
+            if (running[i]) {
+                running[i] = false;
+                try {
+                    children.get(i).end(context, true);
+                } catch (Exception e) {
+                    if (first == null) {
+                        first = e;
+                    }
+                }
+            }
+        }
+        if (first != null) {
+            throw first;
+        }
+    }
+
     /** The children, in order. */
     public List<Task> children() {
         return children;

@@ -21,10 +21,7 @@ public final class DeadlineTask extends CompositeTask {
 
     @Override
     public void start(TaskContext context) throws Exception {
-        for (int i = 0; i < children.size(); i++) {
-            running[i] = true;
-            children.get(i).start(context);
-        }
+        startAll(context, running);
     }
 
     @Override
@@ -49,22 +46,7 @@ public final class DeadlineTask extends CompositeTask {
 
     @Override
     public void end(TaskContext context, boolean interrupted) throws Exception {
-        Exception first = null;
-        for (int i = 0; i < children.size(); i++) {
-            if (running[i]) {
-                running[i] = false;
-                try {
-                    children.get(i).end(context, true);
-                } catch (Exception e) {
-                    if (first == null) {
-                        first = e;
-                    }
-                }
-            }
-        }
-        if (first != null) {
-            throw first;
-        }
+        interruptRunning(context, running);
     }
 
     @Override

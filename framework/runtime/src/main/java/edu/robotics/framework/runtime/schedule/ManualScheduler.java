@@ -17,7 +17,7 @@ import java.util.concurrent.atomic.AtomicLong;
 public final class ManualScheduler implements Scheduler {
     private final ManualClock clock;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
-    private final PriorityQueue<Timer> timers = new PriorityQueue<>();
+    private final PriorityQueue<TimedAction> timers = new PriorityQueue<>();
     private final AtomicLong sequence = new AtomicLong();
     private final Object timeMonitor = new Object();
     private volatile boolean closed;
@@ -74,7 +74,7 @@ public final class ManualScheduler implements Scheduler {
         }
         runUntilIdle();
         while (true) {
-            Timer next;
+            TimedAction next;
             synchronized (timers) {
                 next = timers.peek();
                 if (next == null || next.at > target) {
@@ -104,7 +104,7 @@ public final class ManualScheduler implements Scheduler {
     /** Clock time of the earliest pending timer, or {@link Long#MAX_VALUE}. */
     public long nextTimerNanos() {
         synchronized (timers) {
-            Timer t = timers.peek();
+            TimedAction t = timers.peek();
             return t == null ? Long.MAX_VALUE : t.at;
         }
     }
@@ -164,7 +164,7 @@ public final class ManualScheduler implements Scheduler {
 
         @Override
         public Cancellable schedule(long atNanos, Runnable action) {
-            Timer t = new Timer(atNanos, sequence.incrementAndGet(), () -> {
+            TimedAction t = new TimedAction(atNanos, sequence.incrementAndGet(), () -> {
                 if (running) {
                     action.run();
                 }
@@ -189,30 +189,6 @@ public final class ManualScheduler implements Scheduler {
         @Override
         public void shutdown(Duration timeout) {
             running = false;
-        }
-    }
-
-    private static final class Timer implements Comparable<Timer>, Strand.Cancellable {
-        final long at;
-        final long seq;
-        final Runnable action;
-        volatile boolean cancelled;
-
-        Timer(long at, long seq, Runnable action) {
-            this.at = at;
-            this.seq = seq;
-            this.action = action;
-        }
-
-        @Override
-        public int compareTo(Timer o) {
-            int c = Long.compare(at, o.at);
-            return c != 0 ? c : Long.compare(seq, o.seq);
-        }
-
-        @Override
-        public void cancel() {
-            cancelled = true;
         }
     }
 }

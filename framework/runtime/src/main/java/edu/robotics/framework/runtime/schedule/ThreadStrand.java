@@ -26,7 +26,7 @@ final class ThreadStrand implements Strand {
     private final String name;
     private final Clock clock;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
-    private final PriorityQueue<Timer> timers = new PriorityQueue<>();
+    private final PriorityQueue<TimedAction> timers = new PriorityQueue<>();
     private final Thread thread;
     private volatile boolean running = true;
     private volatile long busySince = Long.MIN_VALUE;
@@ -55,7 +55,7 @@ final class ThreadStrand implements Strand {
 
     @Override
     public Cancellable schedule(long atNanos, Runnable action) {
-        Timer t = new Timer(atNanos, TIMER_SEQUENCE.incrementAndGet(), action);
+        TimedAction t = new TimedAction(atNanos, TIMER_SEQUENCE.incrementAndGet(), action);
         synchronized (timers) {
             timers.add(t);
         }
@@ -124,10 +124,10 @@ final class ThreadStrand implements Strand {
                 break;
             }
             long now = clock.nanos();
-            Timer due = null;
+            TimedAction due = null;
             long wait;
             synchronized (timers) {
-                Timer next = timers.peek();
+                TimedAction next = timers.peek();
                 if (next != null && next.at <= now) {
                     due = timers.poll();
                     wait = 0;
@@ -160,30 +160,6 @@ final class ThreadStrand implements Strand {
             if (Thread.interrupted() && running) {
                 LOG.debug("strand {}: cleared interrupt left by an action", name);
             }
-        }
-    }
-
-    private static final class Timer implements Comparable<Timer>, Cancellable {
-        final long at;
-        final long seq;
-        final Runnable action;
-        volatile boolean cancelled;
-
-        Timer(long at, long seq, Runnable action) {
-            this.at = at;
-            this.seq = seq;
-            this.action = action;
-        }
-
-        @Override
-        public int compareTo(Timer o) {
-            int c = Long.compare(at, o.at);
-            return c != 0 ? c : Long.compare(seq, o.seq);
-        }
-
-        @Override
-        public void cancel() {
-            cancelled = true;
         }
     }
 }
