@@ -151,6 +151,10 @@ public final class SickLMS200 implements ISensor {
         if (scan != null) {
             context.space().post(LaserRangeScanData.KEY, scan);
         }
+        postHealth();
+    }
+
+    private void postHealth() {
         Lms200Health h = newestHealth.getAndSet(null);
         if (h != null) {
             context.space().post(DeviceHealth.key(DEVICE), toDeviceHealth(h));
@@ -200,8 +204,10 @@ public final class SickLMS200 implements ISensor {
 
         @Override
         public void health(Lms200Health health) {
-            newestHealth.set(health);
-            context.sensorSignal().raise();
+            // not through the sensor signal: sense() calls, and the rate the status line shows, are scans
+            if (newestHealth.getAndSet(health) == null) {
+                context.execute(SickLMS200.this::postHealth);
+            }
         }
     }
 }
