@@ -34,6 +34,7 @@ import java.util.concurrent.locks.LockSupport;
  */
 public final class FrameworkFigures implements FigureSource {
     static final Key<Long> PING = Key.of("bench/ping", Long.class);
+    private long lastMissedTicks;
 
     @Override
     public String name() {
@@ -48,6 +49,7 @@ public final class FrameworkFigures implements FigureSource {
                 "ops/s"));
         out.addAll(listenerLatency(quick ? 2_000 : 20_000));
         out.add(jitter(quick ? 200 : 3_000));
+        out.add(new Figure("sensor_missed_periods_at_100hz", lastMissedTicks, "periods"));
         out.add(coldStart(quick ? 1 : 5));
         return out;
     }
@@ -161,14 +163,24 @@ public final class FrameworkFigures implements FigureSource {
         } finally {
             sys.stop();
         }
-        // deviation from the ideal fixed-rate schedule anchored at the first steady tick
+        // deviation from the ideal fixed-rate schedule anchored at the first steady tick; a tick the
+        // runtime had to skip (the sensor overran a whole period) is counted as missed, not as jitter
         int skip = 50;
+        long period = 10_000_000L;
         long origin = sensor.times[skip];
         long[] dev = new long[n];
+        long lastSlot = 0;
+        long missed = 0;
         for (int i = 0; i < n; i++) {
-            long ideal = origin + i * 10_000_000L;
-            dev[i] = Math.abs(sensor.times[skip + i] - ideal);
+            long since = sensor.times[skip + i] - origin;
+            long slot = Math.round((double) since / period);
+            if (i > 0 && slot > lastSlot + 1) {
+                missed += slot - lastSlot - 1;
+            }
+            lastSlot = slot;
+            dev[i] = Math.abs(since - slot * period);
         }
+        lastMissedTicks = missed;
         return new Figure("sensor_jitter_p99_ms_at_100hz", new Percentiles(dev, n).at(99) / 1e6, "ms");
     }
 
