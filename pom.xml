@@ -158,6 +158,8 @@
           <version>3.5.3</version>
           <configuration>
             <trimStackTrace>false</trimStackTrace>
+            <!-- a hung test must not hold CI for its whole budget: no module's suite takes more than minutes -->
+            <forkedProcessTimeoutInSeconds>1200</forkedProcessTimeoutInSeconds>
             <!-- the repository root, so tests find ../shared, sim/ and config/ the same way everywhere -->
             <systemPropertyVariables>
               <robot.repo.root>${maven.multiModuleProjectDirectory}</robot.repo.root>

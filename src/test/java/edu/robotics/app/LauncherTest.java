@@ -83,8 +83,11 @@ class LauncherTest {
         Path conf = dir.resolve("run.conf");
         Files.writeString(conf, "IAdviser=edu.robotics.RandomWalkAdviser\nstatus.period_s=0\n");
         String java = ProcessHandle.current().info().command().orElse("java");
+        // --log-level INFO: the test class path carries logback-test.xml (WARN), and this test reads the INFO lines
         Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "edu.robotics.app.Main",
-                conf.toString()).redirectErrorStream(true).start();
+                conf.toString(), "--log-level", "INFO").redirectErrorStream(true).start();
+        // never hang the suite: a child that does not get to the expected lines is killed, closing the pipe
+        java.util.concurrent.CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS).execute(p::destroyForcibly);
         List<String> lines = new ArrayList<>();
         try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8))) {
             String line;

@@ -90,8 +90,11 @@ class RecordOptionTest {
         Files.writeString(conf, "IAdviser=edu.robotics.RandomWalkAdviser\nstatus.period_s=0.1\n");
         Path file = dir.resolve("sigterm.mcap");
         String java = ProcessHandle.current().info().command().orElse("java");
+        // --log-level INFO: the test class path carries logback-test.xml (WARN), and this test reads the INFO lines
         Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "edu.robotics.app.Main",
-                conf.toString(), "--record", file.toString()).redirectErrorStream(true).start();
+                conf.toString(), "--record", file.toString(), "--log-level", "INFO").redirectErrorStream(true).start();
+        // never hang the suite: a child that does not get to the expected lines is killed, closing the pipe
+        java.util.concurrent.CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS).execute(p::destroyForcibly);
         List<String> lines = new ArrayList<>();
         boolean recording = false;
         int statusLines = 0;

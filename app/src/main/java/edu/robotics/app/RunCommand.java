@@ -117,25 +117,30 @@ public final class RunCommand implements Callable<Integer> {
             recorder = new RecorderShutdown(system);
             Runtime.getRuntime().addShutdownHook(recorder.hook);
         }
-        try {
-            system.start();
-        } catch (StartupException e) {
-            err.println("robot: " + e.getMessage());
-            err.flush();
-            return 1;
-        }
         if (recorder != null) {
+            // recording starts before the modules do, so the file also holds what start-up posted
             try {
                 recorder.start(FlightRecorder.start(system.space(), system.scheduler().clock(), record,
                         recorderOptions(mount)));
             } catch (IOException e) {
                 err.println("robot: cannot record to " + record + ": " + e.getMessage());
                 err.flush();
-                system.stop();
                 recorder.removeHook();
+                system.stop();
                 return 1;
             }
             LoggerFactory.getLogger("robot.recorder").info("recording every post to {}", record);
+        }
+        try {
+            system.start();
+        } catch (StartupException e) {
+            err.println("robot: " + e.getMessage());
+            err.flush();
+            if (recorder != null) {
+                recorder.run();
+                recorder.removeHook();
+            }
+            return 1;
         }
         if (duration != null) {
             if (!system.awaitStop(Duration.ofMillis(Math.round(duration * 1000)))) {
