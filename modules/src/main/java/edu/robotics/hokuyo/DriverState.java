@@ -18,7 +18,7 @@ public enum DriverState {
     RESETTING("resetting"),
     /** The sensor cannot do what was asked (SCIP 1.1 only, step range outside its range); retried slowly. */
     REFUSED("refused"),
-    /** Close requested: QT and drain. */
+    /** Close requested: QT sent, waiting for its reply. */
     CLOSING("closing"),
     /** Done; the link is closed. */
     CLOSED("closed");

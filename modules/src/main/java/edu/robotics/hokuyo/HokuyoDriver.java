@@ -27,7 +27,8 @@ import java.util.Set;
  * probe again. A lost link is closed and reopened after a back-off that doubles from
  * {@link HokuyoSettings#reconnectMin()} to {@link HokuyoSettings#reconnectMax()}; a probe round
  * nobody answers backs off the same way. The driver never gives up by itself. {@link #requestClose}
- * sends QT (laser off), drains and ends in {@link DriverState#CLOSED}.
+ * sends QT (laser off), waits for its reply (at most 1 s plus one scan's transfer time) and ends in
+ * {@link DriverState#CLOSED}.
  *
  * <p>Each scan's acquisition time is the host time of its first value's step, from the sensor's
  * time stamp mapped through a {@link SensorClock} fed with the arrival time of each message's first
@@ -71,7 +72,7 @@ public final class HokuyoDriver {
     private enum Step {
         NONE, BACKOFF, OPENING, SETTLE_DISCARD, SETTLE_QUIET, PROBE, PROTOCOL_SWITCH, LEAVE_ADJUST, VERSION,
         PARAMETERS, STATE, SET_RATE, RATE_QUIET, START_STREAM, STREAM, LASER_ON, POLL, POLL_WAIT, RESET_STOP,
-        RESET_DRAIN, RESET, CLOSE_STOP, CLOSE_DRAIN
+        RESET_DRAIN, RESET, CLOSE_STOP
     }
 
     private static final long MS = 1_000_000L;
@@ -110,7 +111,6 @@ public final class HokuyoDriver {
     private ScipRequest pending;
     private long deadline = Long.MAX_VALUE;
     private long stepStarted;
-    private long closeStarted;
     private long backoffNanos;
 
     // probing
@@ -249,7 +249,7 @@ public final class HokuyoDriver {
         lastByteNanos = now;
         bytesSinceProbe += count;
         switch (step) {
-            case SETTLE_DISCARD, SETTLE_QUIET, RATE_QUIET, RESET_DRAIN, CLOSE_DRAIN -> junkBytes += count;
+            case SETTLE_DISCARD, SETTLE_QUIET, RATE_QUIET, RESET_DRAIN -> junkBytes += count;
             default -> parser.feed(data, offset, count, nowNanos);
         }
     }
@@ -312,8 +312,10 @@ public final class HokuyoDriver {
                 send(ScipRequest.reset(), Step.RESET, COMMAND_TIMEOUT_NANOS);
             }
             case RESET -> afterResetCommand();
-            case CLOSE_STOP -> step(Step.CLOSE_DRAIN, Math.max(now, closeStarted + DRAIN_CAP_NANOS));
-            case CLOSE_DRAIN -> finishClose();
+            case CLOSE_STOP -> {
+                effects.warning("no reply to QT; closing the link anyway");
+                finishClose();
+            }
             default -> {
             }
         }
@@ -325,7 +327,7 @@ public final class HokuyoDriver {
         long quietSince = Math.max(lastByteNanos, stepStarted);
         return switch (step) {
             case SETTLE_QUIET -> Math.min(deadline, quietSince + SETTLE_QUIET_NANOS);
-            case RESET_DRAIN, CLOSE_DRAIN -> Math.min(deadline, quietSince + DRAIN_QUIET_NANOS);
+            case RESET_DRAIN -> Math.min(deadline, quietSince + DRAIN_QUIET_NANOS);
             default -> deadline;
         };
     }
@@ -344,7 +346,6 @@ public final class HokuyoDriver {
             return;
         }
         setState(DriverState.CLOSING, "switching the laser off");
-        closeStarted = now;
         send(ScipRequest.laserOff(), Step.CLOSE_STOP, COMMAND_TIMEOUT_NANOS + scanTransferNanos());
     }
 
@@ -878,8 +879,11 @@ public final class HokuyoDriver {
                 afterResetCommand();
             }
             case CLOSE_STOP -> {
-                streamMayRun = false;
-                step(Step.CLOSE_DRAIN, Math.max(now, closeStarted + DRAIN_CAP_NANOS));
+                // the sensor finishes the data message in progress before it answers QT: nothing follows
+                if (!m.status().isOk()) {
+                    effects.warning("QT answered " + m.status().describe("QT") + " on close");
+                }
+                finishClose();
             }
             default -> {
             }
