@@ -145,6 +145,7 @@ public final class HokuyoDriver {
     private long reconnects;
     private long resets;
     private long lastMessageNanos = Long.MIN_VALUE;
+    private String lastFailure;
 
     public HokuyoDriver(HokuyoSettings settings, Effects effects) {
         this.settings = settings;
@@ -376,7 +377,8 @@ public final class HokuyoDriver {
     // ------------------------------------------------------------------ link and back-off
 
     private void openLink() {
-        setState(DriverState.LINK_DOWN, "opening the link");
+        setState(DriverState.LINK_DOWN, lastFailure == null ? "opening the link"
+                : "opening the link again after: " + lastFailure);
         step(Step.OPENING, Long.MAX_VALUE);
         int baud = settings.usesSerialRate()
                 ? (confirmedRate != 0 && !afterReset ? confirmedRate : HokuyoSettings.POWER_UP_RATE)
@@ -385,6 +387,7 @@ public final class HokuyoDriver {
     }
 
     private void backOff(String why) {
+        lastFailure = why;
         setState(DriverState.LINK_DOWN, why + "; retrying in " + backoffNanos / MS + " ms");
         step(Step.BACKOFF, now + backoffNanos);
         backoffNanos = Math.min(backoffNanos * 2, settings.reconnectMax().toNanos());
@@ -598,6 +601,7 @@ public final class HokuyoDriver {
             reconnects++;
         }
         lostSinceConnected = false;
+        lastFailure = null;
         configureRate();
     }
 

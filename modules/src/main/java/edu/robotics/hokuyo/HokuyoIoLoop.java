@@ -9,7 +9,6 @@ import java.io.IOException;
 import java.time.Duration;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.locks.LockSupport;
 import org.slf4j.Logger;
 
 /**
@@ -43,6 +42,8 @@ public final class HokuyoIoLoop implements Workers.Worker {
     private final CountDownLatch finished = new CountDownLatch(1);
 
     private volatile boolean closeRequested;
+    /** Where the loop waits while it has no link; {@link #requestClose} wakes it. */
+    private final Object idle = new Object();
 
     // confined to the loop thread
     private HokuyoDriver driver;
@@ -73,6 +74,9 @@ public final class HokuyoIoLoop implements Workers.Worker {
     /** Asks the loop to switch the laser off and end; returns at once. */
     public void requestClose() {
         closeRequested = true;
+        synchronized (idle) {
+            idle.notifyAll();
+        }
     }
 
     /** Waits until the loop has ended; true if it did within {@code timeout}. */
@@ -120,7 +124,7 @@ public final class HokuyoIoLoop implements Workers.Worker {
             }
             long wait = Math.max(MIN_READ_WAIT_NANOS, Math.min(MAX_READ_WAIT_NANOS, driver.nextDeadlineNanos() - now));
             if (link == null) {
-                pauseQuietly(control, wait, closeDeadline != Long.MAX_VALUE);
+                waitWithoutLink(wait);
             } else {
                 try {
                     int n = link.read(buf, 0, buf.length, Duration.ofNanos(wait));
@@ -143,15 +147,16 @@ public final class HokuyoIoLoop implements Workers.Worker {
     }
 
     /**
-     * Waits without a link. Once closing, the worker's pause refuses (it throws when a stop is
-     * requested), and the driver finishes within an iteration or two anyway, so park briefly instead.
+     * Waits without a link, at most {@code nanos} and never more than {@link #MAX_READ_WAIT_NANOS} of
+     * real time, so that a close request is seen at once and the clock (a manual one in tests) is
+     * looked at again soon. The worker's clock-based pause could not be woken by a close request.
      */
-    private void pauseQuietly(Workers.WorkerControl control, long nanos, boolean closing) throws InterruptedException {
-        if (closing || control.stopRequested()) {
-            LockSupport.parkNanos(Math.min(nanos, MIN_READ_WAIT_NANOS));
-            return;
+    private void waitWithoutLink(long nanos) throws InterruptedException {
+        synchronized (idle) {
+            if (!closeRequested) {
+                idle.wait(Math.max(1, Math.min(nanos, MAX_READ_WAIT_NANOS) / 1_000_000));
+            }
         }
-        control.pause(Duration.ofNanos(nanos));
     }
 
     private void open() {

@@ -13,21 +13,21 @@ import java.util.function.IntUnaryOperator;
  * are queued whole, so a reply to a command sent during a stream follows the data message in
  * progress, as on the real sensor.
  */
-final class FakeUrg {
+public final class FakeUrg {
     private static final long MS = 1_000_000L;
 
     final SensorParameters parameters;
     /** Last step a request may name (768 on the URG-04LX). */
     final int lastRequestStep;
     /** Distance per step, mm (or an error code below DMIN). */
-    IntUnaryOperator scene = step -> 1000 + step;
+    public IntUnaryOperator scene = step -> 1000 + step;
 
     // state
     long powerUpNanos;
     long timerOffsetMs;
     boolean scip2 = true;
     boolean timeAdjust;
-    boolean laser;
+    public boolean laser;
     int rate = HokuyoSettings.POWER_UP_RATE;
     /** A rate change (SS, RS) that applies once the reply has been sent. */
     private int rateAfterReply;
@@ -51,7 +51,7 @@ final class FakeUrg {
     /** Firmware before 3.x: answers SCIP2.0 with 0 but stays in SCIP 1.1. */
     boolean scip11Only;
 
-    final List<String> commands = new ArrayList<>();
+    public final List<String> commands = new ArrayList<>();
     private final StringBuilder output = new StringBuilder();
     private final StringBuilder line = new StringBuilder();
     private boolean lastWasCr;
@@ -63,7 +63,7 @@ final class FakeUrg {
     }
 
     /** A URG-04LX (fw 3.1.04) in SCIP 2.0, powered up at {@code powerUpNanos}. */
-    static FakeUrg urg04lx(long powerUpNanos) {
+    public static FakeUrg urg04lx(long powerUpNanos) {
         return new FakeUrg(SensorParameters.URG_04LX, 768, powerUpNanos);
     }
 
@@ -85,7 +85,7 @@ final class FakeUrg {
         startStream(request, nowNanos);
     }
 
-    boolean streaming() {
+    public boolean streaming() {
         return stream != null;
     }
 
