@@ -146,6 +146,7 @@ public final class HokuyoDriver {
     private long resets;
     private long lastMessageNanos = Long.MIN_VALUE;
     private String lastFailure;
+    private String lastOpenFailure;
 
     public HokuyoDriver(HokuyoSettings settings, Effects effects) {
         this.settings = settings;
@@ -178,6 +179,7 @@ public final class HokuyoDriver {
             return;
         }
         linkOpen = true;
+        lastOpenFailure = null;
         linkHasBaud = hasBaud;
         linkBaud = hasBaud ? baud : 0;
         lastByteNanos = now;
@@ -215,6 +217,11 @@ public final class HokuyoDriver {
         if (closeRequested) {
             finishClose();
             return;
+        }
+        if (!reason.equals(lastOpenFailure)) {
+            // once per distinct reason: an absent sensor must be visible, not a warning every few seconds
+            lastOpenFailure = reason;
+            effects.warning("cannot open the link: " + reason + "; retrying in the background");
         }
         backOff("cannot open the link: " + reason);
     }

@@ -301,6 +301,7 @@ class HokuyoDriverTest {
         assertThat(t.get(4) - t.get(3)).isBetween(8_000 * MS, 8_002 * MS);
         assertThat(r.driver.state()).isEqualTo(DriverState.LINK_DOWN);
         assertThat(r.driver.health().connected()).isFalse();
+        assertThat(r.warnings).containsExactly("cannot open the link: no such device; retrying in the background");
     }
 
     @Test
