@@ -20,7 +20,7 @@ import net.jqwik.api.constraints.Size;
  * is found; every byte is either delivered or counted as skipped; a scan with a single corrupted
  * byte is never accepted.
  */
-class ScipParserProperties {
+class ScipParserPropertyTest {
     /** A data message as the driver sees it while streaming (steps 380-388). */
     private static final String SCAN = "MD0380038801000\n99b\n3d900\n0?X0?Z0?]0070?b0CB1Dh0oo00D8\n\n";
     private static final ScanRequest SCAN_REQUEST = ScanRequest.continuous(ScanCommand.MD, 380, 388, 1, 0, 0);
