@@ -1,4 +1,4 @@
-"""Command line: ``python -m sim --world FILE [--lms200 ENDPOINT] [--p3at ENDPOINT] [options]``.
+"""Command line: ``python -m sim --world FILE [--lms200 ENDPOINT] [--p3at ENDPOINT] [--hokuyo ENDPOINT] [options]``.
 
 Standard output carries only machine-readable lines, each flushed:
 
@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import random
 import signal
@@ -22,6 +23,9 @@ from typing import Callable, Sequence
 
 from sim.devices.arcos.firmware import ArcosFirmware, ArcosSettings
 from sim.devices.base import DeviceFirmware
+from sim.devices.hokuyo.firmware import MODELS as HOKUYO_MODELS
+from sim.devices.hokuyo.firmware import SERIAL_RATES as HOKUYO_RATES
+from sim.devices.hokuyo.firmware import HokuyoFaults, HokuyoFirmware, HokuyoSettings
 from sim.devices.lms200.firmware import Lms200Firmware, Lms200Settings
 from sim.endpoints.base import Endpoint
 from sim.endpoints.pseudo_terminal import PtyEndpoint
@@ -30,7 +34,7 @@ from sim.endpoints.spec import EndpointSpecError, parse_endpoint
 from sim.endpoints.tcp import TcpServerEndpoint
 from sim.physics.p3at_body import OdometryErrorModel
 from sim.runtime import BAUD_CHECK_MODES, DeviceBinding, Runtime
-from sim.sensors import WorldLaser, WorldSonar
+from sim.sensors import LaserMount, WorldLaser, WorldSonar
 from sim.simulation import Simulation
 from sim.truth import TruthFile, TruthRecorder, TruthSink, TruthTcpServer
 from sim.world.loader import WorldFileError, load_world
@@ -52,6 +56,48 @@ def _build_p3at(sim: Simulation, a: argparse.Namespace, rng: random.Random) -> D
         sip_optional_fields=a.p3at_sip_format == "standard"))
 
 
+def _hokuyo_faults(items: list[str]) -> HokuyoFaults:
+    """``--hokuyo-fault NAME[=VALUE]`` items to fault settings; ValueError names a bad item."""
+    f = HokuyoFaults()
+    for item in items:
+        name, _, value = item.partition("=")
+        key = name.strip().replace("-", "_")
+        if key in ("corrupt_every", "hardware_error_every"):
+            if not value.isdigit() or int(value) < 1:
+                raise ValueError(f"--hokuyo-fault {name}=N needs a positive whole number, got '{value}'")
+            setattr(f, key, int(value))
+        elif key in ("stream_at_start", "time_adjust_at_start", "comment_checksum_quirk", "bm_malfunction"):
+            if value:
+                raise ValueError(f"--hokuyo-fault {name} takes no value")
+            setattr(f, key, True)
+        elif key == "stat":
+            f.stat = value
+        else:
+            raise ValueError(f"unknown --hokuyo-fault '{name}': expected corrupt-every=N, hardware-error-every=N, "
+                             "stream-at-start, time-adjust-at-start, comment-checksum-quirk, bm-malfunction, stat=TEXT")
+    return f
+
+
+def _hokuyo_mount(text: str) -> LaserMount:
+    """``--hokuyo-mount X,Y,HEADING_DEG``; ValueError says what is expected."""
+    try:
+        x, y, heading = (float(v) for v in text.split(","))
+    except ValueError:
+        raise ValueError(f"--hokuyo-mount needs X,Y,HEADING_DEG (metres, degrees), got '{text}'") from None
+    return LaserMount(x, y, math.radians(heading))
+
+
+def _build_hokuyo(sim: Simulation, a: argparse.Namespace, rng: random.Random) -> DeviceFirmware:
+    model = HOKUYO_MODELS[a.hokuyo_model]
+    laser = WorldLaser(sim, mount=_hokuyo_mount(a.hokuyo_mount), noise_sigma=a.hokuyo_noise_mm / 1000.0,
+                       max_range=a.hokuyo_max_range if a.hokuyo_max_range is not None else model.dmax / 1000.0,
+                       rng=random.Random(rng.getrandbits(64)))
+    return HokuyoFirmware(laser, HokuyoSettings(
+        model=model, serial=a.hokuyo_serial, link=a.hokuyo_link, baud=a.hokuyo_baud, protocol=a.hokuyo_protocol,
+        max_range=a.hokuyo_max_range, timer_start_ms=a.hokuyo_timer_start_ms,
+        rt_supported=not a.hokuyo_rt_undefined, faults=_hokuyo_faults(a.hokuyo_fault)))
+
+
 @dataclass(frozen=True)
 class DeviceOption:
     """A device the command line can emulate. Add new devices (e.g. ``--hokuyo``) here."""
@@ -66,6 +112,8 @@ DEVICE_OPTIONS: tuple[DeviceOption, ...] = (
     DeviceOption("lms200", "SICK LMS200 laser endpoint", _build_lms200, Lms200Firmware.default_tcp_port),
     DeviceOption("p3at", "Pioneer P3AT (ARCOS) endpoint; tcp://HOST alone uses port 8101", _build_p3at,
                  ArcosFirmware.default_tcp_port),
+    DeviceOption("hokuyo", "Hokuyo URG-04LX laser (SCIP 2.0) endpoint", _build_hokuyo,
+                 HokuyoFirmware.default_tcp_port),
 )
 
 
@@ -73,7 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser."""
     p = argparse.ArgumentParser(
         prog="python -m sim",
-        description="Emulate a SICK LMS200 and a Pioneer P3AT on one simulated world.",
+        description="Emulate a SICK LMS200, a Pioneer P3AT and a Hokuyo URG on one simulated world.",
         epilog="ENDPOINT is tcp://HOST:PORT (a server; port 0 picks a free port), pty:PATH (a pseudo-terminal "
                "with a symlink at PATH) or a serial device path such as /dev/ttyUSB0. Stdout prints "
                "'ENDPOINT <device> <uri>' and 'TRUTH <uri>' lines, then 'READY'. See sim/README.md.")
@@ -110,6 +158,27 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--odom-drift-deg-per-m", type=float, default=0.0, help="odometry heading drift, deg per m")
     g.add_argument("--odom-noise", type=float, default=0.0, help="random odometry error per step, fraction")
     g.add_argument("--sonar-noise-mm", type=float, default=10.0, help="sonar range noise sigma, mm (default 10)")
+    g = p.add_argument_group("Hokuyo")
+    g.add_argument("--hokuyo-model", choices=sorted(HOKUYO_MODELS), default="urg-04lx",
+                   help="urg-04lx (default: 1024 steps, front 384, usable 44-725, 10 Hz, 5.6 m) or utm-30lx")
+    g.add_argument("--hokuyo-link", choices=["usb", "rs232"], default="usb",
+                   help="usb (default: bit rates are stored but ignored, full-speed pacing) or rs232 "
+                        "(output paced at the bit rate, SS switches it after its reply)")
+    g.add_argument("--hokuyo-baud", type=int, choices=HOKUYO_RATES, default=19200,
+                   help="RS-232C power-up bit rate (default 19200)")
+    g.add_argument("--hokuyo-protocol", choices=["1.1", "2.0"],
+                   help="protocol at power-up (default: 1.1 for the URG-04LX, which must be switched with SCIP2.0)")
+    g.add_argument("--hokuyo-serial", help="serial number in the VV reply (default: the captured unit's)")
+    g.add_argument("--hokuyo-noise-mm", type=float, default=10.0, help="range noise sigma, mm (default 10)")
+    g.add_argument("--hokuyo-max-range", type=float, help="no echo beyond this range, m (default: the model's DMAX)")
+    g.add_argument("--hokuyo-mount", default="0.16,0,0",
+                   help="laser pose on the robot: X,Y,HEADING_DEG, metres ahead/left of the centre (default 0.16,0,0)")
+    g.add_argument("--hokuyo-timer-start-ms", type=int, default=0,
+                   help="sensor timer at power-up, ms (e.g. 16776000 to see the 24-bit wrap after 1.2 s)")
+    g.add_argument("--hokuyo-rt-undefined", action="store_true", help="answer RT with 0E (not in the URG-04LX spec)")
+    g.add_argument("--hokuyo-fault", action="append", default=[], metavar="NAME[=VALUE]",
+                   help="fault injection (repeatable): corrupt-every=N, hardware-error-every=N, stream-at-start, "
+                        "time-adjust-at-start, comment-checksum-quirk, bm-malfunction, stat=TEXT")
     return p
 
 
@@ -147,6 +216,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.physics_hz <= 0 or args.truth_period_ms <= 0:
         print("error: --physics-hz and --truth-period-ms must be positive", file=sys.stderr)
         return 2
+    if args.hokuyo is not None:
+        try:
+            _hokuyo_mount(args.hokuyo_mount)
+            _hokuyo_faults(args.hokuyo_fault)
+            HokuyoSettings(model=HOKUYO_MODELS[args.hokuyo_model], link=args.hokuyo_link, baud=args.hokuyo_baud,
+                           protocol=args.hokuyo_protocol)
+        except ValueError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
     seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little")
     log.info("random seed %d", seed)
     rng = random.Random(seed)

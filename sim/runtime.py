@@ -74,7 +74,7 @@ class DeviceBinding:
             self.handle(self.endpoint.hang_up(), now)
 
     def _baud_ok(self, direction: str) -> bool:
-        if self.baud_check == "off":
+        if self.baud_check == "off" or not self.firmware.checks_line_baud:
             return True
         host = self.endpoint.host_baud()
         if host is None or host == self.device_baud:

@@ -96,6 +96,12 @@ class DeviceFirmware(ABC):
         """The baud rate the device's UART uses now."""
         return self.tx.baud
 
+    @property
+    def checks_line_baud(self) -> bool:
+        """Whether the host's port speed must match ``line_baud`` for bytes to get through (a USB
+        device's ACM port ignores the host's speed: the Hokuyo on USB says False)."""
+        return True
+
     def snapshot(self) -> dict[str, Any]:
         """State for the ground-truth stream (JSON-ready)."""
         return {"baud": self.line_baud}

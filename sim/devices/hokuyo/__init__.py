@@ -1,0 +1,1 @@
+"""Hokuyo URG laser (SCIP 2.0) emulation."""
