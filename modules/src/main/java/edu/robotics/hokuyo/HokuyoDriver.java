@@ -403,6 +403,10 @@ public final class HokuyoDriver {
     /** Gives up on this link for a round: close it and reopen after the back-off. */
     private void roundFailed(String why) {
         effects.warning(why);
+        if (everConnected) {
+            // the sensor stopped answering without an I/O error (a pty or bridge that stays open)
+            lostSinceConnected = true;
+        }
         if (linkOpen) {
             linkOpen = false;
             effects.closeLink();
