@@ -37,6 +37,9 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new FrameworkFigures());
         all.add(new McapFigures());
         all.add(new DetectorFigures());
+        all.add(new ArcosFigures());
+        all.add(new Lms200Figures());
+        all.add(new ReplayFigures());
         return all;
     }
 

@@ -4,14 +4,20 @@ import com.fazecast.jSerialComm.SerialPort;
 import com.fazecast.jSerialComm.SerialPortInvalidPortException;
 import java.io.IOException;
 import java.time.Duration;
+import java.util.concurrent.locks.LockSupport;
 
 /**
  * A {@link ByteLink} over a serial port through jSerialComm, 8N1, no flow control. Works with USB
  * adapters, on-board UARTs, Linux pseudo-terminals and symlinks to them. jSerialComm reports a
  * vanished device as a read of -1 while {@code isOpen()} stays true; that becomes
- * {@link LinkLostException}.
+ * {@link LinkLostException}. At JVM shutdown jSerialComm would close every port at once; open links
+ * hold that off (bounded) until their owners have closed them, so drivers can send their last
+ * commands (see {@code OpenLinks}).
  */
 public final class SerialLink implements ByteLink {
+    /** A write that makes no progress for this long fails. */
+    private static final long WRITE_STALL_NANOS = 1_000_000_000L;
+
     private final SerialPort port;
     private final String path;
     private volatile int baud;
@@ -40,7 +46,9 @@ public final class SerialLink implements ByteLink {
             throw new IOException("cannot open serial device " + path + " (error " + p.getLastErrorCode()
                     + "; missing, busy or no permission: add yourself to the 'dialout' group)");
         }
-        return new SerialLink(p, path, baud);
+        SerialLink link = new SerialLink(p, path, baud);
+        OpenLinks.opened(link, true);
+        return link;
     }
 
     @Override
@@ -66,12 +74,27 @@ public final class SerialLink implements ByteLink {
             throw new LinkLostException(description() + " is closed");
         }
         int done = 0;
+        long lastProgress = System.nanoTime();
         while (done < len) {
             int n = port.writeBytes(data, len - done, offset + done);
             if (n < 0) {
                 throw new LinkLostException(description() + ": write failed, device gone");
             }
+            if (n == 0) {
+                // jSerialComm returns 0 rather than blocking when the device takes nothing (a pty
+                // nobody reads, a wedged adapter): wait a little, and give up instead of spinning forever
+                if (closed) {
+                    throw new LinkLostException(description() + " is closed");
+                }
+                if (System.nanoTime() - lastProgress > WRITE_STALL_NANOS) {
+                    throw new LinkLostException(description() + ": write stalled: the device took no byte for "
+                            + WRITE_STALL_NANOS / 1_000_000 + " ms");
+                }
+                LockSupport.parkNanos(1_000_000L);
+                continue;
+            }
             done += n;
+            lastProgress = System.nanoTime();
         }
     }
 
@@ -108,6 +131,7 @@ public final class SerialLink implements ByteLink {
         if (!closed) {
             closed = true;
             port.closePort();
+            OpenLinks.closed(this);
         }
     }
 }

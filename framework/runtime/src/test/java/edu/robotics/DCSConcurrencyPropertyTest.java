@@ -20,7 +20,7 @@ import net.jqwik.api.constraints.IntRange;
  * Concurrent posters and readers on one space: nothing lost, nothing reordered per key, sequence
  * numbers strictly increasing, readers never see a torn history.
  */
-class DCSConcurrencyProperties {
+class DCSConcurrencyPropertyTest {
 
     /** A value that says who posted it and its per-poster order. */
     record Tagged(int poster, int n) {
