@@ -16,6 +16,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -94,7 +95,7 @@ class RecordOptionTest {
         Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "edu.robotics.app.Main",
                 conf.toString(), "--record", file.toString(), "--log-level", "INFO").redirectErrorStream(true).start();
         // never hang the suite: a child that does not get to the expected lines is killed, closing the pipe
-        java.util.concurrent.CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS).execute(p::destroyForcibly);
+        CompletableFuture.delayedExecutor(60, TimeUnit.SECONDS).execute(p::destroyForcibly);
         List<String> lines = new ArrayList<>();
         boolean recording = false;
         int statusLines = 0;

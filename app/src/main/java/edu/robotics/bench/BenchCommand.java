@@ -39,6 +39,7 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new DetectorFigures());
         all.add(new ArcosFigures());
         all.add(new Lms200Figures());
+        all.add(new HokuyoFigures());
         all.add(new ReplayFigures());
         return all;
     }

@@ -1,0 +1,89 @@
+package edu.robotics.app;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import picocli.CommandLine;
+
+/** The paper's example configuration runs verbatim, and every file in config/ is valid. */
+class ShippedConfigurationsTest {
+    /** The example configuration printed in the paper (Gustafson, Chleborad, King 2008). */
+    static final String PAPER_EXAMPLE = """
+            ICollaborationSpace=edu.robotics.DCS
+            ITaskExecutor=edu.robotics.DfltExecutor
+            IArbiter=edu.robotics.DfltArbiter
+            IAdviser=edu.robotics.RandomWalkAdviser
+            ISensor=edu.robotics.P3ATSonar
+            ISensor=edu.robotics.P3ATBump
+            ISensor=edu.robotics.UKYOLaser
+            """;
+
+    @TempDir
+    Path dir;
+
+    static Path root() {
+        return Path.of(System.getProperty("robot.repo.root", ".."));
+    }
+
+    private static int check(Path conf, StringBuilder output) {
+        CommandLine cli = Main.commandLine();
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        cli.setOut(new PrintWriter(out, true, StandardCharsets.UTF_8));
+        cli.setErr(new PrintWriter(out, true, StandardCharsets.UTF_8));
+        int code = cli.execute("--check", conf.toString());
+        output.append(out.toString(StandardCharsets.UTF_8));
+        return code;
+    }
+
+    @Test
+    void theExampleHereIsThePapersOwn() throws Exception {
+        Path paper = root().resolve("../shared/docs/paper.md");
+        Assumptions.assumeTrue(Files.isReadable(paper), "the paper (../shared/docs/paper.md) is not here to compare with");
+        Matcher m = Pattern.compile("```\\n(ICollaborationSpace=.*?)```", Pattern.DOTALL).matcher(Files.readString(paper));
+        assertThat(m.find()).as("the paper's example block").isTrue();
+        assertThat(m.group(1)).isEqualTo(PAPER_EXAMPLE);
+    }
+
+    @Test
+    void thePapersExampleIsValidVerbatim() throws Exception {
+        Path conf = dir.resolve("paper.conf");
+        Files.writeString(conf, PAPER_EXAMPLE);
+        StringBuilder out = new StringBuilder();
+        assertThat(check(conf, out)).as(out.toString()).isZero();
+        assertThat(out.toString()).contains("ISensor UKYOLaser").contains("IAdviser RandomWalkAdviser");
+    }
+
+    @Test
+    void robotConfStartsWithThePapersExampleByteForByte() throws Exception {
+        String text = Files.readString(root().resolve("config/robot.conf"));
+        assertThat(text).startsWith(PAPER_EXAMPLE);
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"robot.conf", "sim.conf", "replay.conf"})
+    void everyShippedConfigurationIsValid(String name) {
+        StringBuilder out = new StringBuilder();
+        assertThat(check(root().resolve("config").resolve(name), out)).as(out.toString()).isZero();
+        assertThat(out.toString()).contains(": OK (");
+    }
+
+    @Test
+    void theConfigDirectoryHoldsNoUntestedFile() throws Exception {
+        try (var files = Files.list(root().resolve("config"))) {
+            assertThat(files.map(p -> p.getFileName().toString()).sorted().toList())
+                    .isEqualTo(List.of("replay.conf", "robot.conf", "sim.conf"));
+        }
+    }
+}
