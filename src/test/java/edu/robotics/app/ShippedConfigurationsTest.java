@@ -13,8 +13,6 @@ import java.util.regex.Pattern;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.ValueSource;
 import picocli.CommandLine;
 
 /** The paper's example configuration runs verbatim, and every file in config/ is valid. */
@@ -71,19 +69,17 @@ class ShippedConfigurationsTest {
         assertThat(text).startsWith(PAPER_EXAMPLE);
     }
 
-    @ParameterizedTest
-    @ValueSource(strings = {"robot.conf", "sim.conf", "replay.conf"})
-    void everyShippedConfigurationIsValid(String name) {
-        StringBuilder out = new StringBuilder();
-        assertThat(check(root().resolve("config").resolve(name), out)).as(out.toString()).isZero();
-        assertThat(out.toString()).contains(": OK (");
-    }
-
     @Test
-    void theConfigDirectoryHoldsNoUntestedFile() throws Exception {
+    void everyShippedConfigurationIsValid() throws Exception {
+        List<Path> confs;
         try (var files = Files.list(root().resolve("config"))) {
-            assertThat(files.map(p -> p.getFileName().toString()).sorted().toList())
-                    .isEqualTo(List.of("replay.conf", "robot.conf", "sim.conf"));
+            confs = files.filter(f -> f.toString().endsWith(".conf")).sorted().toList();
+        }
+        assertThat(confs).extracting(f -> f.getFileName().toString()).contains("robot.conf", "sim.conf", "replay.conf");
+        for (Path conf : confs) {
+            StringBuilder out = new StringBuilder();
+            assertThat(check(conf, out)).as(conf + ":\n" + out).isZero();
+            assertThat(out.toString()).contains(": OK (");
         }
     }
 }
