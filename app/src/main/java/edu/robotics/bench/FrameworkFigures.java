@@ -48,6 +48,7 @@ public final class FrameworkFigures implements FigureSource {
         out.add(new Figure("dcs_latest_per_s", JmhRuns.score(JmhRuns.options(DcsBenchmark.class, "latest", quick)),
                 "ops/s"));
         out.addAll(listenerLatency(quick ? 2_000 : 20_000));
+        out.addAll(platformJitter(quick ? 200 : 3_000));
         out.add(jitter(quick ? 200 : 3_000));
         out.add(new Figure("sensor_missed_periods_at_100hz", lastMissedTicks, "periods"));
         out.add(coldStart(quick ? 1 : 5));
@@ -163,16 +164,27 @@ public final class FrameworkFigures implements FigureSource {
         } finally {
             sys.stop();
         }
-        // deviation from the ideal fixed-rate schedule anchored at the first steady tick; a tick the
-        // runtime had to skip (the sensor overran a whole period) is counted as missed, not as jitter
-        int skip = 50;
-        long period = 10_000_000L;
-        long origin = sensor.times[skip];
+        Deviation d = deviation(sensor.times, 50, n, 10_000_000L);
+        lastMissedTicks = d.missed;
+        return new Figure("sensor_jitter_p99_ms_at_100hz", d.p99Nanos / 1e6, "ms");
+    }
+
+    /** p99 deviation from a fixed-rate schedule, and the periods skipped entirely. */
+    private record Deviation(long p99Nanos, long missed) {
+    }
+
+    /**
+     * Deviation of run times from the ideal fixed-rate schedule anchored at the first steady run
+     * ({@code skip} runs of warm-up); a run the scheduler had to skip (a whole period overrun) is
+     * counted as missed, not as jitter.
+     */
+    private static Deviation deviation(long[] times, int skip, int n, long period) {
+        long origin = times[skip];
         long[] dev = new long[n];
         long lastSlot = 0;
         long missed = 0;
         for (int i = 0; i < n; i++) {
-            long since = sensor.times[skip + i] - origin;
+            long since = times[skip + i] - origin;
             long slot = Math.round((double) since / period);
             if (i > 0 && slot > lastSlot + 1) {
                 missed += slot - lastSlot - 1;
@@ -180,8 +192,33 @@ public final class FrameworkFigures implements FigureSource {
             lastSlot = slot;
             dev[i] = Math.abs(since - slot * period);
         }
-        lastMissedTicks = missed;
-        return new Figure("sensor_jitter_p99_ms_at_100hz", new Percentiles(dev, n).at(99) / 1e6, "ms");
+        return new Deviation(new Percentiles(dev, n).at(99), missed);
+    }
+
+    /**
+     * The platform's own timer jitter, as a baseline for the sensor figure: a bare thread parking
+     * until each 10 ms deadline, no framework at all. On a loaded or virtualised machine this alone
+     * can exceed the sensor target; the difference between the two is the framework's share.
+     */
+    private static List<Figure> platformJitter(int n) throws InterruptedException {
+        long period = 10_000_000L;
+        long[] times = new long[n + 50];
+        Thread t = new Thread(() -> {
+            long first = System.nanoTime() + period;
+            for (int i = 0; i < times.length; i++) {
+                long deadline = first + i * period;
+                long wait;
+                while ((wait = deadline - System.nanoTime()) > 0) {
+                    LockSupport.parkNanos(wait);
+                }
+                times[i] = System.nanoTime();
+            }
+        }, "bench platform timer");
+        t.start();
+        t.join();
+        Deviation d = deviation(times, 50, n, period);
+        return List.of(new Figure("platform_park_jitter_p99_ms_at_100hz", d.p99Nanos / 1e6, "ms"),
+                new Figure("platform_missed_periods_at_100hz", d.missed, "periods"));
     }
 
     /** Launches a fresh JVM on a representative configuration and times it until all modules are active. */
