@@ -50,6 +50,10 @@ public final class SickLMS200 implements ISensor {
     static final String PASSWORD = "lms200.password";
     static final String STATUS_INTERVAL = "lms200.status_interval_s";
     static final String HEALTH_PERIOD = "lms200.health_period_s";
+    static final String POST_RAW = "lms200.post_raw";
+    /** Where the bytes read from the scanner are posted (for the flight recorder and raw replay). */
+    static final edu.robotics.framework.Key<edu.robotics.recording.DeviceBytes> RAW =
+            edu.robotics.recording.DeviceBytes.key(DEVICE);
 
     private static final List<String> MODES = List.of("keep", "8m", "16m", "32m");
     /** How long deactivate() and close() each wait for the close sequence. */
@@ -60,6 +64,7 @@ public final class SickLMS200 implements ISensor {
     private final AtomicReference<Lms200Health> newestHealth = new AtomicReference<>();
 
     private ModuleContext context;
+    private volatile boolean postRaw;
     private String port;
     private Lms200IoLoop loop;
     private Workers.WorkerHandle worker;
@@ -94,6 +99,8 @@ public final class SickLMS200 implements ISensor {
         p.real(STATUS_INTERVAL, 0, 0, 3600, "seconds between status polls while streaming (each costs one scan below"
                 + " 500 kBd); 0 = never");
         p.real(HEALTH_PERIOD, 1, 0.1, 60, "seconds between health posts while nothing changes");
+        p.bool(POST_RAW, true, "post the bytes read from the scanner under lms200/raw, so a flight recording can be"
+                + " replayed through the telegram parser");
     }
 
     @Override
@@ -127,6 +134,7 @@ public final class SickLMS200 implements ISensor {
                 .withPassword(password)
                 .withStatusInterval(seconds(p.real(STATUS_INTERVAL)));
         ScanConverter converter = new ScanConverter(p.string(FRAME_ID), p.bool(UPSIDE_DOWN));
+        postRaw = p.bool(POST_RAW);
         loop = new Lms200IoLoop(port, settings, converter, opener, ctx.clock(), ctx.logger(), new Handover(),
                 seconds(p.real(HEALTH_PERIOD)));
     }
@@ -200,6 +208,15 @@ public final class SickLMS200 implements ISensor {
         public void scan(LaserRangeScanData scan) {
             newestScan.set(scan);
             context.sensorSignal().raise();
+        }
+
+        @Override
+        public void received(byte[] buffer, int offset, int length, long timeNanos) {
+            if (postRaw) {
+                // straight from the driver thread: Space.post is thread-safe and this keeps the bytes in read order
+                context.space().post(RAW, new edu.robotics.recording.DeviceBytes(DEVICE,
+                        java.util.Arrays.copyOfRange(buffer, offset, offset + length), timeNanos));
+            }
         }
 
         @Override

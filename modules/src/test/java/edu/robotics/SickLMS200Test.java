@@ -118,9 +118,26 @@ class SickLMS200Test {
                 assertThat(h.state()).startsWith("streaming");
                 assertThat(h.frames()).isPositive();
                 assertThat(sys.space().latest(LaserRangeScanData.KEY).orElseThrow().source()).isEqualTo("SickLMS200");
+                // the bytes as read are posted too (flight recordings replay them through the parser)
+                java.io.ByteArrayOutputStream raw = new java.io.ByteArrayOutputStream();
+                for (var post : sys.space().history(SickLMS200.RAW)) {
+                    raw.writeBytes(post.value().data());
+                    assertThat(post.source()).isEqualTo("SickLMS200");
+                }
+                assertThat(containsScanFrameHeader(raw.toByteArray())).as("a B0 telegram among the raw bytes").isTrue();
             }
             List<String> r = device.received();
             assertThat(r.get(r.size() - 1)).isEqualTo("20 25"); // the stream was stopped at shutdown
         }
+    }
+
+    /** Whether the bytes contain the start of a B0 telegram: STX, host address 80h, two length bytes, B0h. */
+    private static boolean containsScanFrameHeader(byte[] b) {
+        for (int i = 0; i + 4 < b.length; i++) {
+            if (b[i] == 0x02 && (b[i + 1] & 0xFF) == 0x80 && (b[i + 4] & 0xFF) == 0xB0) {
+                return true;
+            }
+        }
+        return false;
     }
 }

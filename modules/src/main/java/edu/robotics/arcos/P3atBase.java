@@ -1,5 +1,7 @@
 package edu.robotics.arcos;
 
+import edu.robotics.recording.DeviceBytes;
+
 import edu.robotics.framework.Clock;
 import edu.robotics.framework.DeviceContext;
 import edu.robotics.framework.Resource;
@@ -51,6 +53,9 @@ public final class P3atBase implements SharedDevice {
     // start-up also gives up after this much real time, in case the device clock does not advance
     private static final Duration OPEN_WAIT_MARGIN = Duration.ofSeconds(5);
 
+    /** Where the bytes read from the robot are posted (for the flight recorder). */
+    static final edu.robotics.framework.Key<DeviceBytes> RAW = DeviceBytes.key("p3at");
+
     private final DeviceContext context;
     private final Clock clock;
     private final Logger log;
@@ -62,6 +67,7 @@ public final class P3atBase implements SharedDevice {
     private final List<Consumer<RobotStatus>> subscribers = new CopyOnWriteArrayList<>();
     private final CompletableFuture<Void> firstConnection = new CompletableFuture<>();
     private final long createdNanos;
+    private final boolean postRaw;
 
     // guarded by lock (link is also read without it, to close it)
     private final List<RobotStatus> toPublish = new ArrayList<>();
@@ -87,6 +93,7 @@ public final class P3atBase implements SharedDevice {
         this.drive = new P3atDrive(clock, config.driver().limits());
         this.driver = new P3atDriver(config.driver(), new DriverEvents());
         this.createdNanos = clock.nanos();
+        this.postRaw = context.parameters().bool("p3at.post_raw");
     }
 
     /** Opens the base with the real serial/TCP links: the factory modules pass to {@code devices().acquire}. */
@@ -310,6 +317,9 @@ public final class P3atBase implements SharedDevice {
             while (!stopping && !control.stopRequested()) {
                 int n = l.read(buf, 0, buf.length, READ_SLICE);
                 long now = clock.nanos();
+                if (n > 0 && postRaw) {
+                    context.space().post(RAW, new DeviceBytes("p3at", java.util.Arrays.copyOf(buf, n), now));
+                }
                 DriveCommand command = drive.latest();
                 boolean healthy = context.controlLoop().healthy(now, config.loopStall());
                 lock.lock();

@@ -69,6 +69,8 @@ public record P3atConfig(List<PortSpec> ports, int baud, Duration connectTimeout
                 .real("p3at.sip_timeout_s", 2.0, 0.3, 60,
                         "the connection counts as lost when no status packet arrives for this long, s")
                 .bool("p3at.sonar", true, "switch the sonar on after connecting")
+                .bool("p3at.post_raw", true, "post the bytes read from the robot under p3at/raw, so a flight"
+                        + " recording can be replayed through the packet parser")
                 .integer("p3at.bumper_segments", 5, 0, 7, "bumper segments per ring (front and rear), count")
                 .choice("p3at.bumpstall", "robot", BUMPSTALL_CHOICES,
                         "stall the motors on bumper contact: robot (FLASH default), none, front, rear or both")

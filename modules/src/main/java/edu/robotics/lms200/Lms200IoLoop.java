@@ -28,6 +28,10 @@ public final class Lms200IoLoop implements Workers.Worker {
         void scan(LaserRangeScanData scan);
 
         void health(Lms200Health health);
+
+        /** The bytes of one read from the link, before parsing (for raw recordings). Default: ignored. */
+        default void received(byte[] buffer, int offset, int length, long timeNanos) {
+        }
     }
 
     private static final long MAX_READ_WAIT_NANOS = 50_000_000L;
@@ -139,7 +143,9 @@ public final class Lms200IoLoop implements Workers.Worker {
                     continue;
                 }
                 if (n > 0) {
-                    driver.onBytes(buf, 0, n, clock.nanos());
+                    long at = clock.nanos();
+                    listener.received(buf, 0, n, at);
+                    driver.onBytes(buf, 0, n, at);
                 }
             }
             now = clock.nanos();

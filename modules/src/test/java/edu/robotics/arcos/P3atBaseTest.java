@@ -84,6 +84,26 @@ class P3atBaseTest {
     }
 
     @Test
+    void theBytesReadFromTheRobotArePostedForRawRecordings() throws Exception {
+        openOnServer();
+        await(() -> context.space.history(Pose2D.ROBOT_POSE).size() >= 2, "two poses are posted");
+        java.io.ByteArrayOutputStream raw = new java.io.ByteArrayOutputStream();
+        for (var post : context.space.history(P3atBase.RAW)) {
+            raw.writeBytes(post.value().data());
+        }
+        // replayed through the real packet reader, the raw bytes hold the robot's status packets
+        int[] sips = {0};
+        PacketReader reader = new PacketReader((buf, off, len) -> {
+            if ((ArcosFrame.id(buf, off) & 0xF0) == 0x30) {
+                sips[0]++;
+            }
+        });
+        byte[] bytes = raw.toByteArray();
+        reader.feed(bytes, 0, bytes.length);
+        assertThat(sips[0]).isGreaterThanOrEqualTo(2);
+    }
+
+    @Test
     void theDriveIsProvidedAndMovesTheRobotOnceTheSystemIsActive() throws Exception {
         openOnServer();
         DriveActuator drive = (DriveActuator) context.actuators.get(Resource.DRIVE);

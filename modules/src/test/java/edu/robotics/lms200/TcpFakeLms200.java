@@ -28,6 +28,9 @@ public final class TcpFakeLms200 implements AutoCloseable {
     private volatile int connections;
 
     public TcpFakeLms200() throws IOException {
+        // the replies come from the shared vector file: check for it here, on the test's thread, so a
+        // missing file skips the test instead of failing it from the device thread
+        Lms200Vectors.all();
         server = new ServerSocket(0, 4, InetAddress.getLoopbackAddress());
         acceptor = new Thread(this::acceptLoop, "fake-lms200-accept");
         acceptor.setDaemon(true);
