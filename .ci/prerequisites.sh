@@ -1,0 +1,19 @@
+# Sourced by .ci/run: installs what the test command needs and is missing (Debian packages).
+need=()
+command -v java >/dev/null || need+=(openjdk-17-jdk-headless)
+command -v javac >/dev/null || need+=(openjdk-17-jdk-headless)
+command -v mvn >/dev/null || need+=(maven)
+command -v python3 >/dev/null || need+=(python3)
+python3 -c 'import ensurepip, venv' 2>/dev/null || need+=(python3-venv)
+if [ ${#need[@]} -gt 0 ]; then
+  echo ".ci/run: installing ${need[*]}" >&2
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  $sudo_cmd apt-get install -y -qq "${need[@]}"
+fi
+java -version 2>&1 | head -1
+mvn -v | head -1
+python3 --version
+# The reference data (../shared) is optional: tests that need it skip with a message when it is absent.
+[ -d ../shared ] || echo ".ci/run: ../shared is absent; data-driven tests will be skipped" >&2
