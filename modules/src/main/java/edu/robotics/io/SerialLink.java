@@ -5,6 +5,7 @@ import com.fazecast.jSerialComm.SerialPortInvalidPortException;
 import java.io.IOException;
 import java.time.Duration;
 import java.util.concurrent.locks.LockSupport;
+import org.slf4j.LoggerFactory;
 
 /**
  * A {@link ByteLink} over a serial port through jSerialComm, 8N1, no flow control. Works with USB
@@ -15,6 +16,7 @@ import java.util.concurrent.locks.LockSupport;
  * commands (see {@code OpenLinks}).
  */
 public final class SerialLink implements ByteLink {
+    private static final long DRAIN_LIMIT_NANOS = 250_000_000L;
     /** A write that makes no progress for this long fails. */
     private static final long WRITE_STALL_NANOS = 1_000_000_000L;
 
@@ -130,8 +132,27 @@ public final class SerialLink implements ByteLink {
     public void close() {
         if (!closed) {
             closed = true;
+            drainOutput();
             port.closePort();
             OpenLinks.closed(this);
+        }
+    }
+
+    /**
+     * Waits, briefly, until the bytes written last have left the output queue: closing the port
+     * discards what is still queued, and the last bytes are the ones that matter most (a robot's
+     * STOP and CLOSE, a laser's stop-streaming request). Bounded, because a device that reads
+     * nothing must not hold a shutdown up.
+     */
+    private void drainOutput() {
+        long deadline = System.nanoTime() + DRAIN_LIMIT_NANOS;
+        int queued;
+        while ((queued = port.bytesAwaitingWrite()) > 0 && System.nanoTime() < deadline) {
+            LockSupport.parkNanos(1_000_000L);
+        }
+        if (queued > 0) {
+            LoggerFactory.getLogger(SerialLink.class).warn("{}: closing with {} bytes not yet sent (the device read"
+                    + " nothing for {} ms)", description(), queued, DRAIN_LIMIT_NANOS / 1_000_000);
         }
     }
 }
