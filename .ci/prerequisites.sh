@@ -12,8 +12,8 @@ if [ ${#need[@]} -gt 0 ]; then
   $sudo_cmd apt-get update -qq
   $sudo_cmd apt-get install -y -qq "${need[@]}"
 fi
-java -version 2>&1 | head -1
-mvn -v | head -1
+java -version 2>&1 | sed -n 1p   # sed reads everything: head would close the pipe early (pipefail)
+mvn -v 2>&1 | sed -n 1p
 python3 --version
 # The reference data (../shared) is optional: tests that need it skip with a message when it is absent.
 [ -d ../shared ] || echo ".ci/run: ../shared is absent; data-driven tests will be skipped" >&2
