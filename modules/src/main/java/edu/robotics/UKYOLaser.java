@@ -170,6 +170,10 @@ public final class UKYOLaser implements ISensor {
         if (scan != null) {
             context.space().post(scanKey, scan);
         }
+        postHealth();
+    }
+
+    private void postHealth() {
         HokuyoHealth h = newestHealth.getAndSet(null);
         if (h != null) {
             context.space().post(DeviceHealth.key(DEVICE), toDeviceHealth(h));
@@ -218,8 +222,10 @@ public final class UKYOLaser implements ISensor {
 
         @Override
         public void health(HokuyoHealth health) {
-            newestHealth.set(health);
-            context.sensorSignal().raise();
+            // not through the sensor signal: sense() calls, and the rate the status line shows, are scans
+            if (newestHealth.getAndSet(health) == null) {
+                context.execute(UKYOLaser.this::postHealth);
+            }
         }
     }
 }

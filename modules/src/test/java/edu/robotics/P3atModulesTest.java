@@ -1,5 +1,6 @@
 package edu.robotics;
 
+import edu.robotics.testing.Eventually;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import edu.robotics.arcos.FakeRobotServers;
@@ -40,14 +41,9 @@ class P3atModulesTest {
         robot.close();
     }
 
+    /** Waits, without polling, for a change the fakes announce (see {@link Eventually}). */
     private static void await(BooleanSupplier condition, String what) throws InterruptedException {
-        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting until " + what);
-            }
-            Thread.sleep(5); // polling real I/O
-        }
+        Eventually.await(condition, Duration.ofSeconds(10), what);
     }
 
     /** A module context whose devices() shares one instance per name, as the runtime does. */
@@ -109,7 +105,10 @@ class P3atModulesTest {
 
         @Override
         public Signal sensorSignal() {
-            return signals::incrementAndGet;
+            return () -> {
+                signals.incrementAndGet();
+                Eventually.changed();
+            };
         }
 
         @Override
@@ -168,6 +167,7 @@ class P3atModulesTest {
             } else if (pressedSeen.get()) {
                 releasedSeen.set(true);
             }
+            Eventually.changed();
         })) {
             robot.setBumpers(0b00010 << 9); // front segment 1
             await(pressedSeen::get, "a packet with the press arrives");

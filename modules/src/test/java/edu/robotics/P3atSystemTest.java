@@ -1,5 +1,6 @@
 package edu.robotics;
 
+import edu.robotics.testing.Eventually;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import edu.robotics.arcos.FakeRobotServers;
@@ -53,20 +54,17 @@ class P3atSystemTest {
     /** Advances one control period each time a new pose arrives, until the condition holds. */
     private static void runUntil(TestSystem sys, BooleanSupplier condition, String what) throws Exception {
         long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        int poses = sys.space().history(Pose2D.ROBOT_POSE).size();
         while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting until " + what);
-            }
-            int now = sys.space().history(Pose2D.ROBOT_POSE).size();
-            if (now > poses) {
-                poses = now;
-                sys.advance(Duration.ofMillis(100));
-            } else {
-                Thread.sleep(2); // waiting for the robot's next packet over the socket
-                sys.runUntilIdle();
-            }
+            long last = lastPoseSequence(sys);
+            Duration left = Duration.ofNanos(Math.max(1, deadline - System.nanoTime()));
+            // the robot's next status packet, then one control period of the manual clock
+            sys.awaitUntil(() -> lastPoseSequence(sys) > last, left, "the next status packet, waiting until " + what);
+            sys.advance(Duration.ofMillis(100));
         }
+    }
+
+    private static long lastPoseSequence(TestSystem sys) {
+        return sys.space().latest(Pose2D.ROBOT_POSE).map(p -> p.sequence()).orElse(-1L);
     }
 
     @Test
@@ -82,11 +80,9 @@ class P3atSystemTest {
             assertThat(robot.received()).contains("ENABLE 1", "VEL 200");
             sent = robot.received();
         }
-        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        while (!robot.received().subList(sent.size(), robot.received().size()).contains("CLOSE 1")
-                && System.nanoTime() < deadline) {
-            Thread.sleep(2); // the bytes are on the socket; the robot's thread reads them
-        }
+        // the bytes are on the socket: the fake robot's thread announces each command it reads
+        Eventually.await(() -> robot.received().subList(sent.size(), robot.received().size()).contains("CLOSE 1"),
+                Duration.ofSeconds(10), "the robot receives CLOSE");
         List<String> after = robot.received().subList(sent.size(), robot.received().size());
         assertThat(after).containsSubsequence("STOP", "ENABLE 0", "CLOSE 1");
         assertThat(robot.velocityMmS()).isZero();

@@ -15,8 +15,6 @@ import edu.robotics.lms200.TcpFakeLms200;
 import java.time.Duration;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.locks.LockSupport;
-import java.util.function.BooleanSupplier;
 import org.junit.jupiter.api.Test;
 
 class SickLMS200Test {
@@ -76,25 +74,13 @@ class SickLMS200Test {
     void anAbsentDeviceDoesNotStopTheSystem() throws Exception {
         try (TestSystem sys = TestSystem.builder().sensor(new SickLMS200())
                 .parameter("lms200.port", "/dev/does-not-exist-lms200").build()) {
-            assertThat(eventually(sys, () -> sys.latest(DeviceHealth.key("lms200"))
-                    .map(h -> h.state().contains("cannot open")).orElse(false))).isTrue();
+            sys.awaitUntil(() -> sys.latest(DeviceHealth.key("lms200"))
+                    .map(h -> h.state().contains("cannot open")).orElse(false), Duration.ofSeconds(10),
+                    "the health says the port cannot be opened");
             DeviceHealth h = sys.latest(DeviceHealth.key("lms200")).orElseThrow();
             assertThat(h.connected()).isFalse();
             assertThat(h.state()).startsWith("link down");
         }
-    }
-
-    /** Delivers the module's signals (time stands still) until the condition holds; real-time bound. */
-    private static boolean eventually(TestSystem sys, BooleanSupplier cond) {
-        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        while (System.nanoTime() < deadline) {
-            sys.runUntilIdle();
-            if (cond.getAsBoolean()) {
-                return true;
-            }
-            LockSupport.parkNanos(5_000_000L);
-        }
-        return cond.getAsBoolean();
     }
 
     @Test
@@ -104,9 +90,9 @@ class SickLMS200Test {
                     .parameter("lms200.port", device.endpoint())
                     .parameter("lms200.frame_id", "front_laser")
                     .parameter("lms200.upside_down", "true").build()) {
-                assertThat(eventually(sys, () -> sys.latest(LaserRangeScanData.KEY).isPresent()
-                        && sys.latest(DeviceHealth.key("lms200")).map(DeviceHealth::connected).orElse(false)))
-                        .isTrue();
+                sys.awaitUntil(() -> sys.latest(LaserRangeScanData.KEY).isPresent()
+                        && sys.latest(DeviceHealth.key("lms200")).map(DeviceHealth::connected).orElse(false),
+                        Duration.ofSeconds(10), "a scan is posted and the device is connected");
                 LaserRangeScanData s = sys.latest(LaserRangeScanData.KEY).orElseThrow();
                 assertThat(s.frameId()).isEqualTo("front_laser");
                 assertThat(s.count()).isEqualTo(361);

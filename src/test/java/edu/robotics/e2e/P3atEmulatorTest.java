@@ -150,6 +150,16 @@ class P3atEmulatorTest {
         return truth().path("devices").path("p3at");
     }
 
+    /** Waits until three more status packets reached the driver after the robot came to rest. */
+    private void awaitPosesAtRest() throws InterruptedException {
+        long posted = poseCount();
+        await(() -> poseCount() >= posted + 3, "three more poses are posted at rest");
+    }
+
+    private long poseCount() {
+        return system.space().latest(Pose2D.ROBOT_POSE).map(p -> p.keyIndex() + 1).orElse(0L);
+    }
+
     private Optional<Pose2D> pose() {
         return system.space().latest(Pose2D.ROBOT_POSE).map(p -> p.value());
     }
@@ -228,7 +238,7 @@ class P3atEmulatorTest {
         assertThat(script.state()).isEqualTo(TaskState.FINISHED);
         await(() -> truthHolds(t -> Math.abs(t.path("velocity").path("v").asDouble()) < 1e-6
                 && Math.abs(t.path("velocity").path("w").asDouble()) < 1e-6), "the robot is at rest");
-        Thread.sleep(300); // a few more SIPs after stopping (the robot is still; polling real I/O)
+        awaitPosesAtRest();
         JsonNode odometry = truth().path("odometry");
         Pose2D p = pose().orElseThrow();
         // the emulator's odometry is metres in the robot's own frame, which starts at the origin
@@ -264,7 +274,7 @@ class P3atEmulatorTest {
         startSystem(Map.of(), script);
         await(() -> script.state().isEnded(), "the drive ends");
         await(() -> truthHolds(t -> Math.abs(t.path("velocity").path("v").asDouble()) < 1e-6), "the robot is at rest");
-        Thread.sleep(300); // a few more SIPs at rest (polling real I/O)
+        awaitPosesAtRest();
         JsonNode odometry = truth().path("odometry");
         Pose2D p = pose().orElseThrow();
         assertThat(odometry.path("x").asDouble()).isGreaterThan(0.3);

@@ -7,6 +7,7 @@ import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
 import java.net.SocketTimeoutException;
+import edu.robotics.testing.Eventually;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
@@ -49,6 +50,7 @@ final class FakeRobotServer implements AutoCloseable {
             try (Socket s = server.accept()) {
                 client = s;
                 connections.incrementAndGet();
+                Eventually.changed();
                 s.setTcpNoDelay(true);
                 s.setSoTimeout(5);
                 talk(s.getInputStream(), s.getOutputStream());
@@ -61,6 +63,7 @@ final class FakeRobotServer implements AutoCloseable {
                 synchronized (robot) {
                     robot.peerGone();
                 }
+                Eventually.changed();
             }
         }
     }
@@ -94,6 +97,9 @@ final class FakeRobotServer implements AutoCloseable {
             if (reply.length > 0) {
                 out.write(reply);
                 out.flush();
+            }
+            if (n > 0 || reply.length > 0) {
+                Eventually.changed();
             }
         }
     }

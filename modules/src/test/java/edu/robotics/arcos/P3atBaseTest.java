@@ -1,5 +1,6 @@
 package edu.robotics.arcos;
 
+import edu.robotics.testing.Eventually;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
@@ -45,14 +46,9 @@ class P3atBaseTest {
         }
     }
 
+    /** Waits, without polling, for a change the fakes announce (see {@link Eventually}). */
     private static void await(BooleanSupplier condition, String what) throws InterruptedException {
-        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting until " + what);
-            }
-            Thread.sleep(5); // polling real I/O, not synchronising with the code under test
-        }
+        Eventually.await(condition, Duration.ofSeconds(10), what);
     }
 
     /** Opens real links, recording every command written ("VEL 200"). */
@@ -231,6 +227,7 @@ class P3atBaseTest {
         public void write(byte[] data, int offset, int len) throws IOException {
             if (blockWrites) {
                 writesBlocked.incrementAndGet();
+                Eventually.changed();
                 try {
                     closedLatch.await();
                 } catch (InterruptedException e) {

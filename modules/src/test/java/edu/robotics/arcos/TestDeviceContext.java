@@ -1,5 +1,6 @@
 package edu.robotics.arcos;
 
+import edu.robotics.testing.Eventually;
 import edu.robotics.framework.Clock;
 import edu.robotics.framework.ControlLoopStatus;
 import edu.robotics.framework.DeviceContext;
@@ -169,6 +170,7 @@ final class TestDeviceContext implements DeviceContext {
                     P3atBase.DEVICE_NAME);
             posts.add(p);
             latest.put(key, p);
+            Eventually.changed();
             return p;
         }
 

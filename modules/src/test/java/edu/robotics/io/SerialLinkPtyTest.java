@@ -13,6 +13,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
@@ -47,7 +48,7 @@ class SerialLinkPtyTest {
         try {
             peer = new ProcessBuilder("python3", "-c", PEER).redirectErrorStream(true).start();
         } catch (IOException e) {
-            assumeTrue(false, "python3 is needed to create a pty pair: " + e.getMessage());
+            Assumptions.abort("python3 is needed to create a pty pair: " + e.getMessage());
         }
         BufferedReader r = new BufferedReader(new InputStreamReader(peer.getInputStream(), StandardCharsets.UTF_8));
         slave = r.readLine();

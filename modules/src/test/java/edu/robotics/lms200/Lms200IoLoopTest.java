@@ -1,5 +1,6 @@
 package edu.robotics.lms200;
 
+import edu.robotics.testing.Eventually;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import edu.robotics.framework.Clock;
@@ -42,11 +43,13 @@ class Lms200IoLoopTest {
                     @Override
                     public void scan(LaserRangeScanData scan) {
                         scans.add(scan);
+                        Eventually.changed();
                     }
 
                     @Override
                     public void health(Lms200Health h) {
                         health.set(h);
+                        Eventually.changed();
                     }
                 }, Duration.ofMillis(100));
         thread = new Thread(() -> {
@@ -68,15 +71,9 @@ class Lms200IoLoopTest {
         }
     }
 
-    private static boolean eventually(BooleanSupplier c) {
-        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
-        while (System.nanoTime() < deadline) {
-            if (c.getAsBoolean()) {
-                return true;
-            }
-            LockSupport.parkNanos(5_000_000L);
-        }
-        return c.getAsBoolean();
+    /** Whether the condition comes to hold within 10 s; re-checked on every change the fakes announce. */
+    private static boolean eventually(BooleanSupplier c) throws InterruptedException {
+        return Eventually.holdsWithin(c, Duration.ofSeconds(10));
     }
 
     @Test

@@ -1,5 +1,6 @@
 package edu.robotics.lms200;
 
+import edu.robotics.testing.Eventually;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -74,6 +75,7 @@ public final class TcpFakeLms200 implements AutoCloseable {
                 s.setTcpNoDelay(true);
                 clients.add(s);
                 connections++;
+                Eventually.changed();
                 Thread t = new Thread(() -> serve(s), "fake-lms200-client");
                 t.setDaemon(true);
                 t.start();
@@ -128,6 +130,7 @@ public final class TcpFakeLms200 implements AutoCloseable {
 
     private boolean handle(byte[] p, OutputStream out, boolean streaming) throws IOException {
         received.add(HexFormat.ofDelimiter(" ").withUpperCase().formatHex(p));
+        Eventually.changed();
         out.write(Telegram.ACK);
         int cmd = p[0] & 0xFF;
         byte[] reply;

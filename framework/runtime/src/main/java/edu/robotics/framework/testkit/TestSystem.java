@@ -44,6 +44,33 @@ public final class TestSystem implements AutoCloseable {
     private TestSystem(RobotSystem system, ManualScheduler scheduler) {
         this.system = system;
         this.scheduler = scheduler;
+        // a post from a driver's worker thread wakes awaitUntil, like an action queued on a strand
+        system.space().subscribe("", post -> scheduler.noteActivity());
+    }
+
+    /**
+     * For modules with real I/O (a driver against a fake device on a socket): runs what is queued,
+     * checks the condition, and waits (real time) for the next post or queued action, until the
+     * condition holds. The manual clock does not move; call {@link #advance} for that. Fails after
+     * {@code timeout} with a message naming {@code what}.
+     */
+    public void awaitUntil(java.util.function.BooleanSupplier condition, Duration timeout, String what)
+            throws InterruptedException {
+        long deadline = System.nanoTime() + timeout.toNanos();
+        while (true) {
+            long seen = scheduler.activityVersion();
+            scheduler.runUntilIdle();
+            if (condition.getAsBoolean()) {
+                return;
+            }
+            if (!scheduler.awaitActivity(seen, deadline)) {
+                scheduler.runUntilIdle();
+                if (condition.getAsBoolean()) {
+                    return;
+                }
+                throw new AssertionError("timed out after " + timeout.toSeconds() + " s waiting until " + what);
+            }
+        }
     }
 
     public static Builder builder() {

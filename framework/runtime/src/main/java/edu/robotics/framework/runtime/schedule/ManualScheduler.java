@@ -22,6 +22,8 @@ public final class ManualScheduler implements Scheduler {
     private final Object timeMonitor = new Object();
     private volatile boolean closed;
     private int depth;
+    private final Object activity = new Object();
+    private long activityVersion;
 
     public ManualScheduler() {
         this(new ManualClock());
@@ -101,6 +103,43 @@ public final class ManualScheduler implements Scheduler {
         runUntilIdle();
     }
 
+    /**
+     * A counter that moves whenever an action or timer is queued, or {@link #noteActivity()} is
+     * called: tests that wait for another thread (a driver's worker on a real link) read it, run
+     * what is queued, check their condition and then {@link #awaitActivity wait for it to move}.
+     */
+    public long activityVersion() {
+        synchronized (activity) {
+            return activityVersion;
+        }
+    }
+
+    /** Announces activity from outside the scheduler (the test kit calls it on every post to the space). */
+    public void noteActivity() {
+        synchronized (activity) {
+            activityVersion++;
+            activity.notifyAll();
+        }
+    }
+
+    /**
+     * Waits until the activity counter moves past {@code seen} or the system time reaches
+     * {@code deadlineNanos} ({@link System#nanoTime()}); returns whether it moved. This is real
+     * time: it is for the worker threads of real links, the manual clock does not move.
+     */
+    public boolean awaitActivity(long seen, long deadlineNanos) throws InterruptedException {
+        synchronized (activity) {
+            while (activityVersion == seen) {
+                long left = deadlineNanos - System.nanoTime();
+                if (left <= 0) {
+                    return false;
+                }
+                java.util.concurrent.TimeUnit.NANOSECONDS.timedWait(activity, left);
+            }
+            return true;
+        }
+    }
+
     /** Clock time of the earliest pending timer, or {@link Long#MAX_VALUE}. */
     public long nextTimerNanos() {
         synchronized (timers) {
@@ -159,6 +198,7 @@ public final class ManualScheduler implements Scheduler {
                         action.run();
                     }
                 });
+                noteActivity();
             }
         }
 
