@@ -34,12 +34,16 @@ import edu.robotics.framework.runtime.SystemAssembler;
 import edu.robotics.framework.runtime.config.ConfigFile;
 import edu.robotics.framework.runtime.schedule.ThreadScheduler;
 import java.nio.file.Path;
+import java.nio.file.StandardWatchEventKinds;
+import java.nio.file.WatchKey;
+import java.nio.file.WatchService;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import java.util.concurrent.TimeUnit;
 import java.util.function.BooleanSupplier;
 import org.assertj.core.data.Offset;
 import org.junit.jupiter.api.AfterEach;
@@ -66,6 +70,8 @@ class P3atEmulatorTest {
 
     private EmulatorProcess emulator;
     private RobotSystem system;
+    /** Tells when the emulator writes its truth file (every 100 ms): awaits re-check on that, not on a timer. */
+    private WatchService truthWatch;
 
     @BeforeEach
     void requireEmulator() {
@@ -80,6 +86,13 @@ class P3atEmulatorTest {
         if (emulator != null) {
             emulator.close();
         }
+        if (truthWatch != null) {
+            try {
+                truthWatch.close();
+            } catch (java.io.IOException ignored) {
+                // the temporary directory goes away with the test
+            }
+        }
     }
 
     private void startEmulator(String... extra) throws Exception {
@@ -87,6 +100,8 @@ class P3atEmulatorTest {
     }
 
     private void startEmulatorOn(String endpoint, String... extra) throws Exception {
+        truthWatch = tmp.getFileSystem().newWatchService();
+        tmp.register(truthWatch, StandardWatchEventKinds.ENTRY_CREATE, StandardWatchEventKinds.ENTRY_MODIFY);
         emulator = EmulatorProcess.builder().world("sim/worlds/empty_room.world").p3at(endpoint)
                 .truthFile(tmp.resolve("truth.jsonl")).seed(7).arg(extra).start();
     }
@@ -124,13 +139,22 @@ class P3atEmulatorTest {
         return new ModuleSpec(type, module.getClass().getSimpleName(), module, "e2e", Optional.empty());
     }
 
-    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
+    /**
+     * Waits until the condition holds, re-checking it each time the emulator writes its truth file
+     * (every 100 ms while it runs; the file system reports it) rather than on a timer of our own.
+     */
+    private void await(BooleanSupplier condition, String what) throws InterruptedException {
         long deadline = System.nanoTime() + WAIT.toNanos();
         while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
+            long left = deadline - System.nanoTime();
+            if (left <= 0) {
                 throw new AssertionError("timed out after " + WAIT.toSeconds() + " s waiting until " + what);
             }
-            Thread.sleep(10); // polling a separate process and real I/O
+            WatchKey key = truthWatch.poll(left, TimeUnit.NANOSECONDS);
+            if (key != null) {
+                key.pollEvents();
+                key.reset();
+            }
         }
     }
 
@@ -289,6 +313,8 @@ class P3atEmulatorTest {
 
     /** Drives for a while through the actuator, then blocks the executor (a hung task) for a long time. */
     static final class HangingTask implements Task {
+        /** Released by the test once it has seen what it waits for; the stall lasts until then (at most 30 s). */
+        final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
         private long start;
 
         @Override
@@ -305,7 +331,8 @@ class P3atEmulatorTest {
         public void step(TaskContext context) throws InterruptedException {
             context.actuator(Resource.DRIVE, DriveActuator.class).setVelocity(250, 0);
             if (context.nowNanos() - start > Duration.ofSeconds(1).toNanos()) {
-                Thread.sleep(6000); // the stall under test: the control loop cannot complete a cycle
+                // the stall under test: the control loop cannot complete a cycle until the test lets go
+                release.await(30, TimeUnit.SECONDS);
             }
         }
 
@@ -319,11 +346,13 @@ class P3atEmulatorTest {
     void whenTheControlLoopStallsTheRobotsOwnWatchdogStopsIt() throws Exception {
         startEmulator();
         // a long command timeout, so that it is the robot's watchdog that stops it
-        startSystem(Map.of("p3at.command_timeout_s", "30"), new Script(new HangingTask()));
+        HangingTask hang = new HangingTask();
+        startSystem(Map.of("p3at.command_timeout_s", "30"), new Script(hang));
         await(() -> truthHolds(t -> t.path("velocity").path("v").asDouble() > 0.2), "the robot drives");
         await(() -> truthHolds(t -> t.path("devices").path("p3at").path("watchdog_trips").asInt() >= 1),
                 "the emulator's watchdog trips");
         await(() -> truthHolds(t -> Math.abs(t.path("velocity").path("v").asDouble()) < 1e-6), "the robot stops");
         assertThat(truthP3at().path("sessions").asInt()).as("the connection stayed up").isEqualTo(1);
+        hang.release.countDown();
     }
 }
