@@ -77,7 +77,8 @@ public final class ScanReplay implements ISensor {
 
     @Override
     public void declareParameters(ParameterDeclarations p) {
-        p.requiredString("file", "the MCAP recording to replay (path relative to the working directory)");
+        p.requiredPath("file", "the recording to replay (MCAP); a relative path is taken from the configuration"
+                + " file's directory");
         p.real("speed", 1.0, 0, 1000, "replay speed: 1 = real time, 2 = twice as fast, 0 = as fast as possible"
                 + " (one scan per tick)");
         p.bool("loop", false, "start again from the beginning at the end of the recording");
@@ -108,7 +109,7 @@ public final class ScanReplay implements ISensor {
         scanKey = Key.of(p.string("scan_key"), LaserRangeScanData.class);
         tick = Duration.ofNanos(Math.round(p.real("tick_ms") * 1e6));
         healthPeriodNanos = Math.round(p.real("health_period_s") * 1e9);
-        Path file = Path.of(p.string("file"));
+        Path file = p.path("file");
         try {
             recording = p.string("source").equals("raw")
                     ? RecordedScans.openRaw(file, p.string("raw_topic"), p.string("pose_topic"),
@@ -116,7 +117,8 @@ public final class ScanReplay implements ISensor {
                     : RecordedScans.open(file, p.string("topic"), p.string("pose_topic"));
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException("ScanReplay.file (" + p.origin("file") + "): no such recording: "
-                    + file.toAbsolutePath(), e);
+                    + file.toAbsolutePath() + " (a relative path in a configuration file is taken from the file's"
+                    + " directory)", e);
         } catch (IllegalArgumentException e) {
             String origin = p.isSet("topic") ? p.origin("topic") : p.origin("file");
             throw new IllegalArgumentException("ScanReplay (" + origin + "): " + e.getMessage(), e);

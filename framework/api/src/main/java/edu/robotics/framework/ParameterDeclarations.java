@@ -32,4 +32,25 @@ public interface ParameterDeclarations {
     ParameterDeclarations bool(String key, boolean defaultValue, String description);
 
     ParameterDeclarations choice(String key, String defaultValue, List<String> choices, String description);
+
+    /**
+     * A file or directory ({@link ParameterType#PATH}): a relative value in a configuration file is
+     * resolved against that file's directory, an absolute one is kept. A default ({@code null}: optional,
+     * no default) is not resolved: it is relative to the working directory. An implementation that does
+     * not know paths (a test double written for API 1.0) treats it as {@link #string}.
+     *
+     * @since API 1.1
+     */
+    default ParameterDeclarations path(String key, String defaultValue, String description) {
+        return string(key, defaultValue, description);
+    }
+
+    /**
+     * A file or directory the configuration must give (see {@link #path}).
+     *
+     * @since API 1.1
+     */
+    default ParameterDeclarations requiredPath(String key, String description) {
+        return requiredString(key, description);
+    }
 }

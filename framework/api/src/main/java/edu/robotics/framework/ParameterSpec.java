@@ -1,5 +1,7 @@
 package edu.robotics.framework;
 
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
@@ -48,6 +50,16 @@ public record ParameterSpec(String key, ParameterType type, String defaultValue,
             case STRING:
                 if (v.isEmpty() && required) {
                     return key + " needs a value: " + description;
+                }
+                return null;
+            case PATH:
+                if (v.isEmpty()) {
+                    return key + " is empty: expected a path (" + description + ")";
+                }
+                try {
+                    Path.of(v);
+                } catch (InvalidPathException e) {
+                    return key + "=" + v + " is not a valid path: " + e.getReason();
                 }
                 return null;
             case BOOLEAN:

@@ -11,5 +11,11 @@ public enum ParameterType {
     /** {@code true} or {@code false}. */
     BOOLEAN,
     /** One of a fixed list of words. */
-    CHOICE
+    CHOICE,
+    /**
+     * A file or directory. A relative value written in a configuration file is resolved against that
+     * file's directory (so the file runs the same from any working directory); an absolute one is kept
+     * as it is. Read with {@link Parameters#path} (or as text with {@link Parameters#string}).
+     */
+    PATH
 }

@@ -1,5 +1,6 @@
 package edu.robotics.framework;
 
+import java.nio.file.Path;
 import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.OptionalLong;
@@ -25,6 +26,25 @@ public interface Parameters {
     OptionalDouble optionalReal(String key);
 
     boolean bool(String key);
+
+    /**
+     * A {@link ParameterType#PATH} parameter: as configured (a relative value in a configuration file
+     * already resolved against the file's directory), else the default.
+     *
+     * @since API 1.1
+     */
+    default Path path(String key) {
+        return Path.of(string(key));
+    }
+
+    /**
+     * A {@link ParameterType#PATH} parameter without default: absent unless configured.
+     *
+     * @since API 1.1
+     */
+    default Optional<Path> optionalPath(String key) {
+        return optionalString(key).map(Path::of);
+    }
 
     /** Whether the configuration file set this key explicitly (rather than leaving the default). */
     boolean isSet(String key);

@@ -57,6 +57,14 @@ class ParameterSpecTest {
     }
 
     @Test
+    void aPathMustNotBeEmptyOrHoldANulCharacter() {
+        ParameterSpec p = new ParameterSpec("x.file", ParameterType.PATH, null, true, 0, 0, false, List.of(), "the file");
+        assertThat(p.validate("recordings/run.mcap")).isNull();
+        assertThat(p.validate("  ")).isEqualTo("x.file is empty: expected a path (the file)");
+        assertThat(p.validate("a\0b")).contains("x.file=a\0b is not a valid path");
+    }
+
+    @Test
     void aRequiredParameterCannotHaveADefault() {
         assertThatThrownBy(() -> new ParameterSpec("x.y", ParameterType.STRING, "a", true, 0, 0, false, List.of(), ""))
                 .isInstanceOf(IllegalArgumentException.class);

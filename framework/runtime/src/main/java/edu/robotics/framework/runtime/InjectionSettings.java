@@ -8,7 +8,6 @@ import edu.robotics.framework.runtime.params.ParameterTable;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Map;
 
 /**
  * Parameters of the network module-injection server, which is off unless {@code injection.port} is
@@ -23,7 +22,7 @@ public final class InjectionSettings {
     public static void declare(ParameterDeclarations p) {
         p.optionalInteger("injection.port", 0, 65535, "TCP port of the module-injection server (unset: no server; 0: any free port)");
         p.string("injection.bind", "127.0.0.1", "address the injection server binds to");
-        p.string("injection.token_file", null, "file holding the shared secret clients must present (required with"
+        p.path("injection.token_file", null, "file holding the shared secret clients must present (required with"
                 + " injection.port; relative to the configuration file)");
         p.integer("injection.max_upload_bytes", 16L * 1024 * 1024, 1024, 1L << 30, "largest module jar accepted, bytes");
         p.integer("injection.read_timeout_ms", 10_000, 100, 600_000, "each request must arrive completely within this"
@@ -32,48 +31,39 @@ public final class InjectionSettings {
 
     /**
      * Checks a configuration file's injection settings: with {@code injection.port} set, the token
-     * file must be named and hold a token. Adds an error naming file and line for each problem.
-     *
-     * @return the table, with a relative {@code injection.token_file} made absolute against the
-     *         configuration file's directory (as {@code modules.dir} is)
+     * file must be named and hold a token. Adds an error naming file and line for each problem. (A
+     * relative {@code injection.token_file} is already resolved against the configuration file's
+     * directory in {@code table}: it is a path parameter.)
      */
-    static ParameterTable check(ConfigFile config, ParameterTable table, List<ConfigError> errors) {
+    static void check(ConfigFile config, ParameterTable table, List<ConfigError> errors) {
         ParameterTable.Value port = table.values().get("injection.port");
         ParameterTable.Value token = table.values().get("injection.token_file");
-        ParameterTable out = table;
-        Path tokenPath = null;
-        if (token != null) {
-            tokenPath = Path.of(token.text().strip());
-            if (!tokenPath.isAbsolute() && config.directory() != null) {
-                tokenPath = config.directory().resolve(tokenPath);
-                out = table.plus(Map.of(), Map.of("injection.token_file",
-                        new ParameterTable.Value(tokenPath.toString(), token.origin())));
-            }
-        }
         if (port == null) {
-            return out;
+            return;
         }
         if (token == null) {
-            errors.add(new ConfigError(config.name(), lineOf(config, "injection.port"), "injection.port=" + port.text()
-                    + " needs injection.token_file=...: the injection server refuses to run without a shared secret"
-                    + " (a file holding a long random token, readable only by the robot's user)"));
-            return out;
+            errors.add(new ConfigError(config.name(), lineOf(config, "injection.port").line(), "injection.port="
+                    + port.text() + " needs injection.token_file=...: the injection server refuses to run without a"
+                    + " shared secret (a file holding a long random token, readable only by the robot's user)"));
+            return;
         }
+        Path file = Path.of(token.text());
+        ConfigFile.ParameterLine line = lineOf(config, "injection.token_file");
         try {
-            SharedSecret.readToken(tokenPath);
+            SharedSecret.readToken(file);
         } catch (IOException e) {
-            errors.add(new ConfigError(config.name(), lineOf(config, "injection.token_file"), "injection.token_file="
-                    + token.text() + ": " + e.getMessage()));
+            String written = line.value().strip();
+            errors.add(new ConfigError(config.name(), line.line(), "injection.token_file=" + written
+                    + (written.equals(file.toString()) ? "" : " (" + file + ")") + ": " + e.getMessage()));
         }
-        return out;
     }
 
-    private static int lineOf(ConfigFile config, String key) {
+    private static ConfigFile.ParameterLine lineOf(ConfigFile config, String key) {
         for (ConfigFile.ParameterLine p : config.parameters()) {
             if (p.key().equals(key)) {
-                return p.line();
+                return p;
             }
         }
-        return 0;
+        return new ConfigFile.ParameterLine(0, key, "");
     }
 }

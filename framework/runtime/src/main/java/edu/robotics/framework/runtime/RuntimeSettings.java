@@ -22,7 +22,7 @@ public record RuntimeSettings(Duration controlPeriod, Duration controlCallBound,
 
     /** Declares the runtime parameters (full keys). */
     public static void declare(ParameterDeclarations p) {
-        p.string("modules.dir", null,
+        p.path("modules.dir", null,
                 "directory of plugins (module jars, or directories of a plugin's jars), relative to the configuration file");
         p.realAbove("control.rate_hz", 10, 0, 1000, "control loop rate (advisers, arbiter, executor), Hz");
         p.integer("control.call_bound_ms", 250, 1, 60_000,

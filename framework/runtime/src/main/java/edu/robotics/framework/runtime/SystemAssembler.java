@@ -2,6 +2,7 @@ package edu.robotics.framework.runtime;
 
 import edu.robotics.framework.IModule;
 import edu.robotics.framework.ParameterSpec;
+import edu.robotics.framework.ParameterType;
 import edu.robotics.framework.runtime.config.ConfigError;
 import edu.robotics.framework.runtime.config.ConfigFile;
 import edu.robotics.framework.runtime.config.InvalidConfigurationException;
@@ -48,8 +49,9 @@ public final class SystemAssembler {
         try {
             addPluginDirectory(config, finder, errors);
             List<ModuleSpec> modules = resolveModules(config, finder, errors);
-            ParameterTable table = resolveParameters(config.name(), config.parameters(), modules, errors);
-            table = InjectionSettings.check(config, table, errors);
+            ParameterTable table = resolveParameters(config.name(), config.directory(), config.parameters(), modules,
+                    errors);
+            InjectionSettings.check(config, table, errors);
             if (!errors.isEmpty()) {
                 throw new InvalidConfigurationException(errors);
             }
@@ -87,7 +89,7 @@ public final class SystemAssembler {
             }
         }
         ConfigFile pseudo = ConfigFile.parse(source, null, "");
-        ParameterTable table = resolveParameters(source, params, named, errors);
+        ParameterTable table = resolveParameters(source, null, params, named, errors);
         if (!errors.isEmpty()) {
             throw new InvalidConfigurationException(errors);
         }
@@ -97,10 +99,10 @@ public final class SystemAssembler {
 
     private void addPluginDirectory(ConfigFile config, ModuleClassFinder finder, List<ConfigError> errors) {
         for (ConfigFile.ParameterLine p : config.parameters()) {
-            if (!p.key().equals("modules.dir")) {
-                continue;
+            if (!p.key().equals("modules.dir") || p.value().isBlank()) {
+                continue; // a blank value is reported by the parameter check
             }
-            Path dir = config.directory() == null ? Path.of(p.value()) : config.directory().resolve(p.value());
+            Path dir = Path.of(resolvePath(config.directory(), p.value()));
             if (!Files.isDirectory(dir)) {
                 errors.add(new ConfigError(config.name(), p.line(), "modules.dir=" + p.value() + ": " + dir
                         + " is not a directory (it is resolved relative to the configuration file)"));
@@ -188,7 +190,12 @@ public final class SystemAssembler {
         return Optional.empty();
     }
 
-    private ParameterTable resolveParameters(String file, List<ConfigFile.ParameterLine> lines,
+    /**
+     * Validates the parameter lines against the declarations. A relative {@code PATH} value is resolved
+     * against {@code directory}, the configuration file's (absolute) directory, as {@code modules.dir}
+     * is; without a file ({@code null}: test kit, embedding applications) it stays as written.
+     */
+    private ParameterTable resolveParameters(String file, Path directory, List<ConfigFile.ParameterLine> lines,
                                              List<ModuleSpec> modules, List<ConfigError> errors) {
         Map<String, ParameterSpec> specs = new LinkedHashMap<>();
         Map<String, String> declaredBy = new HashMap<>();
@@ -229,7 +236,8 @@ public final class SystemAssembler {
                 errors.add(new ConfigError(file, p.line(), invalid));
                 continue;
             }
-            values.put(p.key(), new ParameterTable.Value(p.value(), file + ":" + p.line()));
+            String value = spec.type() == ParameterType.PATH ? resolvePath(directory, p.value()) : p.value();
+            values.put(p.key(), new ParameterTable.Value(value, file + ":" + p.line()));
         }
         for (ParameterSpec s : specs.values()) {
             if (s.required() && !values.containsKey(s.key()) && !seenAt.containsKey(s.key())) {
@@ -238,6 +246,12 @@ public final class SystemAssembler {
             }
         }
         return new ParameterTable(specs, values);
+    }
+
+    /** A path as written in a configuration file in {@code directory}: absolute ones as they are. */
+    static String resolvePath(Path directory, String written) {
+        Path path = Path.of(written.strip());
+        return directory == null || path.isAbsolute() ? path.toString() : directory.resolve(path).toString();
     }
 
     private static void merge(DeclarationCollector c, String who, int line, Map<String, ParameterSpec> specs,

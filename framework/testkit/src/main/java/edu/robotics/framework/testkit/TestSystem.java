@@ -77,6 +77,29 @@ public final class TestSystem implements AutoCloseable {
         return new Builder();
     }
 
+    /**
+     * Starts the system a configuration file defines, as {@code robot.jar FILE} would (the same
+     * validation; relative paths resolved against the file's directory), but on {@code clock}: a test
+     * of a shipped configuration that runs the same on any machine. Modules that talk to devices do so
+     * for real.
+     *
+     * @throws IllegalArgumentException listing every error, each as {@code FILE:LINE: message}, when
+     *                                  the file is invalid
+     */
+    public static TestSystem fromFile(java.nio.file.Path file, ManualClock clock) throws StartupException {
+        SystemPlan plan;
+        try {
+            plan = new SystemAssembler(TestSystem.class.getClassLoader()).assemble(ConfigFile.read(file));
+        } catch (InvalidConfigurationException e) {
+            throw new IllegalArgumentException(e.getMessage(), e);
+        }
+        ManualScheduler scheduler = new ManualScheduler(clock);
+        RobotSystem system = new RobotSystem(plan, scheduler);
+        system.start();
+        scheduler.runUntilIdle();
+        return new TestSystem(system, scheduler);
+    }
+
     /** Moves the clock forward, running every timer, callback and control cycle due, in order. */
     public TestSystem advance(Duration d) {
         scheduler.advance(d);

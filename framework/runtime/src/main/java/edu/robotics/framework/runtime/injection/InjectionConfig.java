@@ -25,7 +25,7 @@ public record InjectionConfig(OptionalInt port, String portOrigin, String bind, 
         OptionalInt port = p.optionalInteger("injection.port").isPresent()
                 ? OptionalInt.of((int) p.optionalInteger("injection.port").getAsLong()) : OptionalInt.empty();
         return new InjectionConfig(port, p.origin("injection.port"), p.string("injection.bind"),
-                p.optionalString("injection.token_file").map(Path::of),
+                p.optionalPath("injection.token_file"),
                 (int) p.integer("injection.max_upload_bytes"),
                 Duration.ofMillis(p.integer("injection.read_timeout_ms")));
     }

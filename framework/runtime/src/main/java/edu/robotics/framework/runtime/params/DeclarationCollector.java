@@ -102,6 +102,16 @@ public final class DeclarationCollector implements ParameterDeclarations {
         return add(key, ParameterType.CHOICE, defaultValue, false, 0, 0, false, choices, description);
     }
 
+    @Override
+    public ParameterDeclarations path(String key, String defaultValue, String description) {
+        return add(key, ParameterType.PATH, defaultValue, false, 0, 0, false, List.of(), description);
+    }
+
+    @Override
+    public ParameterDeclarations requiredPath(String key, String description) {
+        return add(key, ParameterType.PATH, null, true, 0, 0, false, List.of(), description);
+    }
+
     /** The declarations, by full key, in declaration order. */
     public Map<String, ParameterSpec> specs() {
         return specs;

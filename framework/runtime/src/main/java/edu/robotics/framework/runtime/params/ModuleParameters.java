@@ -3,6 +3,7 @@ package edu.robotics.framework.runtime.params;
 import edu.robotics.framework.ParameterSpec;
 import edu.robotics.framework.ParameterType;
 import edu.robotics.framework.Parameters;
+import java.nio.file.Path;
 import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.OptionalLong;
@@ -51,12 +52,22 @@ public final class ModuleParameters implements Parameters {
 
     @Override
     public String string(String key) {
-        return requireText(spec(key, ParameterType.STRING, ParameterType.CHOICE));
+        return requireText(spec(key, ParameterType.STRING, ParameterType.CHOICE, ParameterType.PATH));
     }
 
     @Override
     public Optional<String> optionalString(String key) {
-        return Optional.ofNullable(text(spec(key, ParameterType.STRING, ParameterType.CHOICE)));
+        return Optional.ofNullable(text(spec(key, ParameterType.STRING, ParameterType.CHOICE, ParameterType.PATH)));
+    }
+
+    @Override
+    public Path path(String key) {
+        return Path.of(requireText(spec(key, ParameterType.PATH)));
+    }
+
+    @Override
+    public Optional<Path> optionalPath(String key) {
+        return Optional.ofNullable(text(spec(key, ParameterType.PATH))).map(Path::of);
     }
 
     @Override

@@ -151,8 +151,8 @@ class InjectionStartupTest {
         assertThatThrownBy(() -> assemble("injection.port=7010\ninjection.token_file=empty.token\n"))
                 .isInstanceOf(InvalidConfigurationException.class)
                 .satisfies(e -> assertThat(((InvalidConfigurationException) e).errors()).extracting(ConfigError::toString)
-                        .anyMatch(s -> s.startsWith("robot.conf:2: injection.token_file=empty.token: ")
-                                && s.contains("is empty")));
+                        .anyMatch(s -> s.startsWith("robot.conf:2: injection.token_file=empty.token ("
+                                + dir.resolve("empty.token").toAbsolutePath() + "): ") && s.contains("is empty")));
     }
 
     @Test
