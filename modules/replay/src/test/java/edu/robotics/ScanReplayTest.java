@@ -179,6 +179,29 @@ class ScanReplayTest {
     }
 
     @Test
+    void aRelativeFileInAConfigurationFileIsTakenFromThatFilesDirectory() throws Exception {
+        Path config = Files.createDirectories(dir.resolve("robot/config"));
+        SyntheticRecording.foxglove(Files.createDirectories(config.resolve("recordings")).resolve("r.mcap"), 10);
+        Path conf = Files.writeString(config.resolve("replay.conf"), "ISensor=edu.robotics.ScanReplay\n"
+                + "ScanReplay.file=recordings/r.mcap\nScanReplay.speed=0\n");
+        try (TestSystem sys = TestSystem.fromFile(conf, new edu.robotics.framework.ManualClock())) {
+            sys.space().subscribe(LaserRangeScanData.KEY.name(), scans::add);
+            sys.advance(Duration.ofMillis(50));
+            assertThat(scans).hasSize(10);
+        }
+    }
+
+    @Test
+    void aMissingFileInAConfigurationFileNamesItsLineAndTheResolvedPath() throws Exception {
+        Path conf = Files.writeString(dir.resolve("replay.conf"), "ISensor=edu.robotics.ScanReplay\n\n"
+                + "ScanReplay.file=recordings/none.mcap\n");
+        assertThatThrownBy(() -> TestSystem.fromFile(conf, new edu.robotics.framework.ManualClock()))
+                .isInstanceOf(StartupException.class)
+                .hasMessageContaining("ScanReplay.file (" + conf + ":3): no such recording: "
+                        + dir.resolve("recordings/none.mcap").toAbsolutePath());
+    }
+
+    @Test
     void aScanTopicTheFileLacksFailsConfigurationListingTheScanTopics() throws Exception {
         Path file = SyntheticRecording.foxglove(dir.resolve("r.mcap"), 1);
         assertThatThrownBy(() -> replay(file, "topic", "/front_scan"))
