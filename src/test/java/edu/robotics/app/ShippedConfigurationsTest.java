@@ -76,7 +76,7 @@ class ShippedConfigurationsTest {
         try (var files = Files.list(root().resolve("config"))) {
             confs = files.filter(f -> f.toString().endsWith(".conf")).sorted().toList();
         }
-        assertThat(confs).extracting(f -> f.getFileName().toString()).contains("robot.conf", "sim.conf", "replay.conf");
+        assertThat(confs).extracting(f -> f.getFileName().toString()).contains("robot.conf", "sim.conf", "replay.conf", "p3at-lms200.conf");
         for (Path conf : confs) {
             StringBuilder out = new StringBuilder();
             assertThat(check(conf, out)).as(conf + ":\n" + out).isZero();
