@@ -2,6 +2,8 @@ package edu.robotics.e2e;
 
 import static java.nio.charset.StandardCharsets.UTF_8;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStreamReader;
@@ -11,6 +13,9 @@ import java.net.URI;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
+import java.nio.file.StandardWatchEventKinds;
+import java.nio.file.WatchKey;
+import java.nio.file.WatchService;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -21,6 +26,7 @@ import java.util.Optional;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Predicate;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.extension.BeforeEachCallback;
 import org.junit.jupiter.api.extension.ExtensionContext;
@@ -40,6 +46,7 @@ import org.junit.jupiter.api.extension.TestExecutionExceptionHandler;
  */
 public final class EmulatorProcess implements AutoCloseable {
 
+  private static final ObjectMapper TRUTH_JSON = new ObjectMapper();
   private static final Duration DEFAULT_READY_TIMEOUT = Duration.ofSeconds(20);
   private static final List<EmulatorProcess> STARTED_IN_CURRENT_TEST =
       Collections.synchronizedList(new ArrayList<>());
@@ -183,6 +190,53 @@ public final class EmulatorProcess implements AutoCloseable {
       return complete.isEmpty() ? List.of() : List.of(complete.split("\n"));
     } catch (IOException e) {
       throw new UncheckedIOException(e);
+    }
+  }
+
+  /** The newest complete {@code "type": "state"} record of the ground-truth file, if one was written yet. */
+  public Optional<JsonNode> latestTruthState() {
+    List<String> lines = truthLines();
+    for (int i = lines.size() - 1; i >= 0; i--) {
+      try {
+        JsonNode n = TRUTH_JSON.readTree(lines.get(i));
+        if ("state".equals(n.path("type").asText())) {
+          return Optional.of(n);
+        }
+      } catch (IOException e) {
+        throw new UncheckedIOException("truth line " + (i + 1) + " is not JSON", e);
+      }
+    }
+    return Optional.empty();
+  }
+
+  /**
+   * Waits until the newest truth state satisfies {@code condition} and returns it, re-checking each
+   * time the emulator writes its truth file (every 100 ms; the file system reports it) rather than on
+   * a timer; fails naming {@code what} and the last state after {@code timeout}.
+   */
+  public JsonNode awaitTruth(Predicate<JsonNode> condition, Duration timeout, String what)
+      throws IOException, InterruptedException {
+    Path file = truthFile().orElseThrow(() -> new IllegalStateException("no --truth file requested"));
+    long deadline = System.nanoTime() + timeout.toNanos();
+    try (WatchService watch = file.getFileSystem().newWatchService()) {
+      file.toAbsolutePath().getParent().register(watch, StandardWatchEventKinds.ENTRY_MODIFY,
+          StandardWatchEventKinds.ENTRY_CREATE);
+      while (true) {
+        Optional<JsonNode> state = latestTruthState();
+        if (state.isPresent() && condition.test(state.get())) {
+          return state.get();
+        }
+        long left = deadline - System.nanoTime();
+        if (left <= 0) {
+          throw new AssertionError("timed out after " + timeout.toSeconds() + " s waiting until " + what
+              + "; last truth state: " + state.map(JsonNode::toString).orElse("none"));
+        }
+        WatchKey key = watch.poll(left, TimeUnit.NANOSECONDS);
+        if (key != null) {
+          key.pollEvents();
+          key.reset();
+        }
+      }
     }
   }
 

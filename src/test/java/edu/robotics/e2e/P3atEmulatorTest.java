@@ -3,7 +3,6 @@ package edu.robotics.e2e;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import edu.robotics.DCS;
 import edu.robotics.DfltArbiter;
 import edu.robotics.DfltExecutor;
@@ -62,7 +61,6 @@ import org.junit.jupiter.api.io.TempDir;
  */
 @ExtendWith(EmulatorProcess.StderrOnFailure.class)
 class P3atEmulatorTest {
-    private static final ObjectMapper JSON = new ObjectMapper();
     private static final Duration WAIT = Duration.ofSeconds(30);
 
     @TempDir
@@ -159,15 +157,8 @@ class P3atEmulatorTest {
     }
 
     /** The newest ground-truth state record. */
-    private JsonNode truth() throws Exception {
-        List<String> lines = emulator.truthLines();
-        for (int i = lines.size() - 1; i >= 0; i--) {
-            JsonNode n = JSON.readTree(lines.get(i));
-            if ("state".equals(n.path("type").asText())) {
-                return n;
-            }
-        }
-        throw new AssertionError("no truth state yet");
+    private JsonNode truth() {
+        return emulator.latestTruthState().orElseThrow(() -> new AssertionError("no truth state yet"));
     }
 
     private JsonNode truthP3at() throws Exception {

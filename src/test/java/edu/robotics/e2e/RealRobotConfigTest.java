@@ -3,7 +3,6 @@ package edu.robotics.e2e;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import edu.robotics.app.Main;
 import edu.robotics.framework.Post;
 import edu.robotics.framework.data.DeviceHealth;
@@ -18,9 +17,6 @@ import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardWatchEventKinds;
-import java.nio.file.WatchKey;
-import java.nio.file.WatchService;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
@@ -43,7 +39,6 @@ import picocli.CommandLine;
  */
 @ExtendWith(EmulatorProcess.StderrOnFailure.class)
 class RealRobotConfigTest {
-    private static final ObjectMapper JSON = new ObjectMapper();
     /** A bound for a slow machine, not a timing expectation: the visit takes about 10 s. */
     private static final Duration VISIT_BOUND = Duration.ofSeconds(120);
 
@@ -131,49 +126,16 @@ class RealRobotConfigTest {
         assertThat(Math.hypot(worldX - 3.0, worldY - 2.2)).as("landmark at world (%.2f, %.2f)", worldX, worldY)
                 .isLessThan(0.15);
         // the base really drove there: the true robot stands within reach of the IED
-        JsonNode pose = lastTruth().path("pose");
+        JsonNode pose = emulator.latestTruthState().orElseThrow().path("pose");
         assertThat(Math.hypot(pose.path("x").asDouble() - 3.0, pose.path("y").asDouble() - 2.2))
                 .as("true robot position %s", pose).isLessThan(1.2);
 
         system.stop();
         system = null;
         // motors stop on the way out: the robot is closed (back to waiting for SYNC0) and still
-        JsonNode after = awaitTruth(t -> t.path("devices").path("p3at").path("state").asText().contains("SYNC0"));
+        JsonNode after = emulator.awaitTruth(t -> t.path("devices").path("p3at").path("state").asText()
+                .contains("SYNC0"), Duration.ofSeconds(30), "the robot is closed");
         assertThat(after.path("velocity").path("v").asDouble()).isZero();
         assertThat(after.path("devices").path("p3at").path("motors_enabled").asBoolean()).isFalse();
-    }
-
-    private JsonNode lastTruth() throws Exception {
-        List<String> lines = emulator.truthLines();
-        for (int i = lines.size() - 1; i >= 0; i--) {
-            JsonNode n = JSON.readTree(lines.get(i));
-            if ("state".equals(n.path("type").asText())) {
-                return n;
-            }
-        }
-        throw new AssertionError("no truth state yet");
-    }
-
-    /**
-     * Waits until the newest truth state satisfies the condition, re-checking whenever the emulator
-     * writes its truth file (every 100 ms; the file system tells), within 30 s.
-     */
-    private JsonNode awaitTruth(java.util.function.Predicate<JsonNode> condition) throws Exception {
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
-        try (WatchService watch = dir.getFileSystem().newWatchService()) {
-            dir.register(watch, StandardWatchEventKinds.ENTRY_MODIFY);
-            JsonNode t = lastTruth();
-            while (!condition.test(t)) {
-                long left = deadline - System.nanoTime();
-                assertThat(left).as("truth never satisfied the condition; last: %s", t).isPositive();
-                WatchKey key = watch.poll(left, TimeUnit.NANOSECONDS);
-                if (key != null) {
-                    key.pollEvents();
-                    key.reset();
-                }
-                t = lastTruth();
-            }
-            return t;
-        }
     }
 }
