@@ -4,7 +4,8 @@ package edu.robotics.framework.runtime.injection;
  * Text a client sent, made safe to put in a log line or a refusal: every character that could end or
  * rewrite a line — CR, LF, the other C0 and C1 controls, DEL, the Unicode line and paragraph
  * separators, the bidirectional overrides — is written as an escape ({@code \n}, {@code \r},
- * {@code \t}, {@code \u2028}), so a value cannot forge a log line; and long text is cut, saying how
+ * {@code \t}, and a backslash-u escape for the others: U+2028 as backslash, u, 2028), so a value
+ * cannot forge a log line; and long text is cut, saying how
  * much was left out, so a megabyte of parameter is not echoed. Unauthenticated clients reach the log
  * through these values: everything a client sent goes through here before it is logged.
  */
