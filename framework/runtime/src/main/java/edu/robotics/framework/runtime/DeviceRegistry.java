@@ -316,6 +316,18 @@ final class DeviceRegistry {
         }
     }
 
+    /** Each open device's threads (its strand and workers), by name, for CPU-time accounting. */
+    synchronized Map<String, long[]> threadIds() {
+        Map<String, long[]> out = new LinkedHashMap<>();
+        for (Entry e : devices.values()) {
+            long[] workers = e.workers.threadIds();
+            long[] ids = java.util.Arrays.copyOf(workers, workers.length + 1);
+            ids[workers.length] = e.strand.threadId();
+            out.put(e.name, ids);
+        }
+        return out;
+    }
+
     private final class Entry {
         final String name;
         /** The hosts of the modules using it, by identity. */

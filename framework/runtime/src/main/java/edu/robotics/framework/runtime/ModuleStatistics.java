@@ -18,6 +18,7 @@ final class ModuleStatistics {
     private long rateWindowSenses;
     private long rateWindowCallbacks;
     private volatile double recentRateHz;
+    private volatile double recentCpuPercent = Double.NaN;
 
     void countCallback() {
         callbacks.incrementAndGet();
@@ -75,6 +76,16 @@ final class ModuleStatistics {
         rateWindowSenses = s;
         rateWindowCallbacks = c;
         return recentRateHz;
+    }
+
+    /** The module's CPU share (percent of one core) over the last status interval, or NaN (set by the status reporter). */
+    void setRecentCpuPercent(double percent) {
+        recentCpuPercent = percent;
+    }
+
+    /** The CPU share from the last status interval, percent of one core; NaN when not measured. */
+    double recentCpuPercent() {
+        return recentCpuPercent;
     }
 
     /** The rate from the last {@link #sampleRate} call. */

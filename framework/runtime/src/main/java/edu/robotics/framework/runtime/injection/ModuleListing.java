@@ -12,7 +12,9 @@ import java.util.Locale;
  * Module snapshots in a reply header: {@code modules=N}, then for each module {@code I} (from 1)
  * the fields {@code module.I.name}, {@code .type}, {@code .class}, {@code .state}, {@code .rate_hz},
  * {@code .callbacks}, {@code .failures}, {@code .restarts}, {@code .last_error} (at most 1000 characters),
- * {@code .origin} and, once per thread the module started itself, {@code .thread}. A list reply also
+ * {@code .origin}, when measured {@code .cpu_percent} (the module's CPU share over the last status
+ * interval, percent of one core; absent from older servers' replies, read as unknown) and, once per
+ * thread the module started itself, {@code .thread}. A list reply also
  * carries {@code abandoned=N} and for each abandoned module {@code J} (from 1) {@code abandoned.J.name},
  * {@code .class}, {@code .origin}, {@code .activity} and {@code .stuck_ms}.
  */
@@ -38,6 +40,9 @@ public final class ModuleListing {
             b.add(p + "restarts", m.restarts());
             b.add(p + "last_error", abbreviate(m.lastError()));
             b.add(p + "origin", m.origin());
+            if (!Double.isNaN(m.cpuPercent())) {
+                b.add(p + "cpu_percent", String.format(Locale.ROOT, "%.2f", m.cpuPercent()));
+            }
             for (String t : m.threads()) {
                 b.add(p + "thread", abbreviate(t));
             }
@@ -100,9 +105,17 @@ public final class ModuleListing {
             } catch (NumberFormatException e) {
                 throw new ProtocolException(ErrorCode.BAD_HEADER, p + "rate_hz is not a number");
             }
+            double cpu = Double.NaN;
+            if (h.first(p + "cpu_percent").isPresent()) {
+                try {
+                    cpu = Double.parseDouble(h.first(p + "cpu_percent").get());
+                } catch (NumberFormatException e) {
+                    throw new ProtocolException(ErrorCode.BAD_HEADER, p + "cpu_percent is not a number");
+                }
+            }
             out.add(new ModuleView(text(h, p + "name"), type, text(h, p + "class"), state, rate,
                     number(h, p + "callbacks"), number(h, p + "failures"), number(h, p + "restarts"),
-                    text(h, p + "last_error"), text(h, p + "origin"), h.all(p + "thread")));
+                    text(h, p + "last_error"), text(h, p + "origin"), cpu, h.all(p + "thread")));
         }
         return out;
     }
