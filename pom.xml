@@ -25,6 +25,7 @@
     <module>modules/behaviours</module>
     <module>modules/recording</module>
     <module>modules/replay</module>
+    <module>modules/live</module>
     <module>modules/bench</module>
     <module>app</module>
   </modules>
@@ -48,6 +49,7 @@
     <jmh.version>1.37</jmh.version>
     <!-- the latency benchmarks open a pseudo-terminal's master side in-process (robot-bench only) -->
     <jna.version>5.19.1</jna.version>
+    <netty.version>4.2.21.Final</netty.version>
   </properties>
 
   <dependencyManagement>
@@ -139,6 +141,19 @@
         <groupId>edu.robotics</groupId>
         <artifactId>robot-bench</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>edu.robotics</groupId>
+        <artifactId>robot-live</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <!-- the live server's WebSocket stack (robot-live; docs/live.md says why Netty) -->
+        <groupId>io.netty</groupId>
+        <artifactId>netty-bom</artifactId>
+        <version>${netty.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
       </dependency>
       <dependency>
         <groupId>edu.robotics</groupId>

@@ -42,6 +42,7 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new HokuyoFigures());
         all.add(new ReplayFigures());
         all.add(new LatencyFigures());
+        all.add(new LiveFigures());
         return all;
     }
 

@@ -57,6 +57,7 @@ public final class SystemAssembler {
             List<ModuleSpec> modules = resolveModules(config, finder, errors);
             ParameterTable table = resolveParameters(config.name(), config.parameters(), modules, errors);
             table = InjectionSettings.check(config, table, errors);
+            LiveSettings.check(config, table, errors);
             if (!errors.isEmpty()) {
                 // in line order, whichever check found them; errors about the whole file (line 0) first
                 errors.sort(Comparator.comparingInt(ConfigError::line));
