@@ -25,6 +25,7 @@
     <module>modules/behaviours</module>
     <module>modules/recording</module>
     <module>modules/replay</module>
+    <module>modules/live</module>
     <module>modules/bench</module>
     <module>app</module>
   </modules>
@@ -46,10 +47,18 @@
     <assertj.version>3.27.7</assertj.version>
     <jqwik.version>1.9.3</jqwik.version>
     <jmh.version>1.37</jmh.version>
+    <!-- the latency benchmarks open a pseudo-terminal's master side in-process (robot-bench only) -->
+    <jna.version>5.19.1</jna.version>
+    <netty.version>4.2.21.Final</netty.version>
   </properties>
 
   <dependencyManagement>
     <dependencies>
+      <dependency>
+        <groupId>net.java.dev.jna</groupId>
+        <artifactId>jna</artifactId>
+        <version>${jna.version}</version>
+      </dependency>
       <dependency>
         <groupId>org.junit</groupId>
         <artifactId>junit-bom</artifactId>
@@ -132,6 +141,19 @@
         <groupId>edu.robotics</groupId>
         <artifactId>robot-bench</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>edu.robotics</groupId>
+        <artifactId>robot-live</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <!-- the live server's WebSocket stack (robot-live; docs/live.md says why Netty) -->
+        <groupId>io.netty</groupId>
+        <artifactId>netty-bom</artifactId>
+        <version>${netty.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
       </dependency>
       <dependency>
         <groupId>edu.robotics</groupId>

@@ -1,5 +1,6 @@
 package edu.robotics.app;
 
+import edu.robotics.framework.runtime.AbandonedModule;
 import edu.robotics.framework.runtime.ModuleView;
 import edu.robotics.framework.runtime.injection.InjectionClient;
 import edu.robotics.framework.runtime.injection.ProtocolException;
@@ -133,7 +134,8 @@ public final class InjectionClientCommands {
     /** Options of the two subcommands that upload a jar. */
     abstract static class UploadCommand extends ClientCommand {
         @Option(names = "--type", required = true, paramLabel = "TYPE",
-                description = "ISensor or IAdviser (only these can be injected at run time)")
+                description = "ISensor or IAdviser (also spelt IAdvisor, as the paper does; only these can be injected"
+                        + " at run time)")
         String type;
 
         @Option(names = "--class", required = true, paramLabel = "CLASS", description = "the module's fully qualified class name")
@@ -149,7 +151,7 @@ public final class InjectionClientCommands {
 
         @Override
         String checkArguments() {
-            if (!type.equals("ISensor") && !type.equals("IAdviser")) {
+            if (!type.equals("ISensor") && !type.equals("IAdviser") && !type.equals("IAdvisor")) {
                 return "--type " + type + ": expected ISensor or IAdviser (a system's ICollaborationSpace, IArbiter"
                         + " and ITaskExecutor cannot change at run time)";
             }
@@ -164,11 +166,13 @@ public final class InjectionClientCommands {
 
     /** {@code robot modules}: lists the modules of the running system. */
     @Command(name = "modules", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
-            description = "Lists the modules of a running system: name, type, state, rate, failures, origin.")
+            description = "Lists the modules of a running system: name, type, state, rate, failures, origin, the"
+                    + " threads each started itself, and the modules given up on that are still stuck in a call.")
     static final class Modules extends ClientCommand {
         @Override
         int run(InjectionClient client, PrintWriter out) throws IOException, ProtocolException {
             out.print(table(client.list()));
+            out.print(abandoned(client.abandoned()));
             return 0;
         }
     }
@@ -244,10 +248,13 @@ public final class InjectionClientCommands {
     /** The module list as an aligned table, then the last error of each module that has one. */
     static String table(List<ModuleView> modules) {
         List<String[]> rows = new ArrayList<>();
-        rows.add(new String[] {"NAME", "TYPE", "STATE", "RATE_HZ", "CALLBACKS", "FAILURES", "RESTARTS", "CLASS", "ORIGIN"});
+        rows.add(new String[] {"NAME", "TYPE", "STATE", "RATE_HZ", "CPU_%", "CALLBACKS", "FAILURES", "RESTARTS", "CLASS",
+            "ORIGIN"});
         for (ModuleView m : modules) {
             rows.add(new String[] {m.name(), m.type().configName(), m.state().name(),
-                String.format(Locale.ROOT, "%.1f", m.rateHz()), Long.toString(m.callbacks()),
+                String.format(Locale.ROOT, "%.1f", m.rateHz()),
+                Double.isNaN(m.cpuPercent()) ? "-" : String.format(Locale.ROOT, "%.1f", m.cpuPercent()),
+                Long.toString(m.callbacks()),
                 Long.toString(m.failures()), Long.toString(m.restarts()), m.className(), m.origin()});
         }
         int[] width = new int[rows.get(0).length];
@@ -271,6 +278,23 @@ public final class InjectionClientCommands {
             if (!m.lastError().isEmpty()) {
                 sb.append(m.name()).append(" last error: ").append(m.lastError().replace('\n', ' ')).append('\n');
             }
+        }
+        for (ModuleView m : modules) {
+            if (!m.threads().isEmpty()) {
+                sb.append(m.name()).append(" runs threads of its own: ").append(String.join(", ", m.threads()))
+                        .append('\n');
+            }
+        }
+        return sb.toString();
+    }
+
+    /** The modules the system gave up on, one line each (nothing when there are none). */
+    static String abandoned(List<AbandonedModule> abandoned) {
+        StringBuilder sb = new StringBuilder();
+        for (AbandonedModule a : abandoned) {
+            sb.append("abandoned: ").append(a.name()).append(" (").append(a.className()).append(", ").append(a.origin())
+                    .append(") is stuck in ").append(a.activity()).append("() for ").append(a.stuckForMs() / 1000)
+                    .append(" s; it is no part of the system, but its thread still runs\n");
         }
         return sb.toString();
     }

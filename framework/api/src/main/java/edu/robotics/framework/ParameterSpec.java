@@ -20,10 +20,18 @@ import java.util.Objects;
  * @param minExclusive whether {@code min} itself is excluded
  * @param choices      allowed words (CHOICE), otherwise empty
  * @param description  one sentence: what it is, with its unit
+ * @param live         whether it may be set while the system runs ({@link ParameterDeclarations#live()};
+ *                     since API 1.1)
  */
 public record ParameterSpec(String key, ParameterType type, String defaultValue, boolean required,
                             double min, double max, boolean minExclusive, List<String> choices,
-                            String description) {
+                            String description, boolean live) {
+
+    /** A parameter that is read at configuration only (not live): the constructor of API 1.0. */
+    public ParameterSpec(String key, ParameterType type, String defaultValue, boolean required, double min,
+                         double max, boolean minExclusive, List<String> choices, String description) {
+        this(key, type, defaultValue, required, min, max, minExclusive, choices, description, false);
+    }
 
     public ParameterSpec {
         Objects.requireNonNull(key, "key");
@@ -33,6 +41,11 @@ public record ParameterSpec(String key, ParameterType type, String defaultValue,
         if (required && defaultValue != null) {
             throw new IllegalArgumentException(key + ": a required parameter has no default");
         }
+    }
+
+    /** The same parameter, settable while the system runs. */
+    public ParameterSpec asLive() {
+        return new ParameterSpec(key, type, defaultValue, required, min, max, minExclusive, choices, description, true);
     }
 
     /** Whether the parameter may be absent and has no default (read with the {@code optional...} getters). */
@@ -103,14 +116,33 @@ public record ParameterSpec(String key, ParameterType type, String defaultValue,
         return lowOk && d <= max;
     }
 
-    /** A human description of the valid values, e.g. {@code "a number in (0.5, 89] (lambda, degrees)"}. */
+    /**
+     * A human description of the valid values, e.g. {@code "a number in (0.5, 89] (lambda, degrees)"}.
+     * Integer bounds print as integers; a side with no bound (the type's extreme: {@code Long.MIN_VALUE},
+     * an infinity) is left out ({@code "an integer >= 0"}, {@code "an integer"}).
+     */
     public String rangeText() {
-        String kind = type == ParameterType.INTEGER ? "an integer" : "a number";
-        return kind + " in " + (minExclusive ? "(" : "[") + fmt(min) + ", " + fmt(max) + "]"
-                + (description.isEmpty() ? "" : " (" + description + ")");
+        boolean integer = type == ParameterType.INTEGER;
+        String kind = integer ? "an integer" : "a number";
+        boolean lowOpen = integer ? min <= Long.MIN_VALUE : min <= -Double.MAX_VALUE;
+        boolean highOpen = integer ? max >= Long.MAX_VALUE : max >= Double.MAX_VALUE;
+        String range;
+        if (lowOpen && highOpen) {
+            range = "";
+        } else if (lowOpen) {
+            range = " <= " + fmt(max);
+        } else if (highOpen) {
+            range = (minExclusive ? " > " : " >= ") + fmt(min);
+        } else {
+            range = " in " + (minExclusive ? "(" : "[") + fmt(min) + ", " + fmt(max) + "]";
+        }
+        return kind + range + (description.isEmpty() ? "" : " (" + description + ")");
     }
 
     private String fmt(double d) {
+        if (type == ParameterType.INTEGER) {
+            return Long.toString((long) d); // an integer bound is a long held in a double: print it as one
+        }
         if (d == Math.rint(d) && Math.abs(d) < 1e15) {
             return Long.toString((long) d);
         }

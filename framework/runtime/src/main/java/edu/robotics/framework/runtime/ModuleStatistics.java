@@ -15,8 +15,10 @@ final class ModuleStatistics {
     private volatile String lastError = "";
     // the rate window is sampled by the status reporter's strand only
     private long rateWindowStart;
-    private long rateWindowCount;
+    private long rateWindowSenses;
+    private long rateWindowCallbacks;
     private volatile double recentRateHz;
+    private volatile double recentCpuPercent = Double.NaN;
 
     void countCallback() {
         callbacks.incrementAndGet();
@@ -56,15 +58,34 @@ final class ModuleStatistics {
         return lastError;
     }
 
-    /** Sense calls (callbacks for a module that is no sensor) per second since the previous call of this method. */
+    /**
+     * Sense calls (callbacks for a module that has never sensed) per second since the previous call of
+     * this method. Each counter is differenced against its own value at the window's start: a sensor
+     * whose first sense() falls in this window (the LMS200 once streaming starts) is rated by its sense
+     * calls from zero, not by its sense count minus the callback count the window began with, which
+     * gave the negative rate of the first status line after streaming started.
+     */
     double sampleRate(long now) {
-        long count = senses.get() > 0 ? senses.get() : callbacks.get();
+        long s = senses.get();
+        long c = callbacks.get();
         if (rateWindowStart != 0 && now > rateWindowStart) {
-            recentRateHz = (count - rateWindowCount) * 1e9 / (now - rateWindowStart);
+            long events = s > 0 ? s - rateWindowSenses : c - rateWindowCallbacks;
+            recentRateHz = events * 1e9 / (now - rateWindowStart);
         }
         rateWindowStart = now;
-        rateWindowCount = count;
+        rateWindowSenses = s;
+        rateWindowCallbacks = c;
         return recentRateHz;
+    }
+
+    /** The module's CPU share (percent of one core) over the last status interval, or NaN (set by the status reporter). */
+    void setRecentCpuPercent(double percent) {
+        recentCpuPercent = percent;
+    }
+
+    /** The CPU share from the last status interval, percent of one core; NaN when not measured. */
+    double recentCpuPercent() {
+        return recentCpuPercent;
     }
 
     /** The rate from the last {@link #sampleRate} call. */

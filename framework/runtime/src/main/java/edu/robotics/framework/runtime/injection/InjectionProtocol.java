@@ -7,6 +7,7 @@ import edu.robotics.framework.runtime.ModuleView;
 import edu.robotics.framework.runtime.RobotSystem;
 import edu.robotics.framework.runtime.loading.ApiOnlyClassLoader;
 import edu.robotics.framework.runtime.loading.InjectedJar;
+import edu.robotics.framework.runtime.schedule.DisposableCall;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -95,11 +96,11 @@ final class InjectionProtocol {
             refuse(x, op, e, true);
         } catch (IOException e) {
             if (!x.closing()) {
-                LOG.info("{}: connection lost during {}: {}", x.peer(), op, e.toString());
+                LOG.info("{}: connection lost during {}: {}", x.peer(), op, ClientText.message(e.toString()));
             }
         } catch (RuntimeException e) {
-            LOG.error("{}: internal error during {}: {}", x.peer(), op, e.toString(), e);
-            replyQuietly(x, error(ErrorCode.INTERNAL, "internal error: " + e));
+            LOG.error("{}: internal error during {}: {}", x.peer(), op, ClientText.message(e.toString()), e);
+            replyQuietly(x, error(ErrorCode.INTERNAL, "internal error: " + ClientText.message(e.toString())));
         }
     }
 
@@ -119,7 +120,7 @@ final class InjectionProtocol {
                     ErrorCode.BAD_REQUEST, "op=hello needs protocol=" + VERSION));
             if (!protocol.equals(VERSION)) {
                 throw new ProtocolException(ErrorCode.UNSUPPORTED_PROTOCOL, "this server speaks protocol "
-                        + VERSION + ", not " + protocol);
+                        + VERSION + ", not " + ClientText.value(protocol));
             }
             String token = hello.first("token").orElseThrow(() -> new ProtocolException(ErrorCode.UNAUTHORIZED,
                     "no token: op=hello needs token=<the contents of the token file>"));
@@ -156,7 +157,7 @@ final class InjectionProtocol {
         RequestFields.expect("list", request, RequestFields.LIST);
         List<ModuleView> modules = system.modules();
         LOG.info("{}: list: {} modules", x.peer(), modules.size());
-        return ModuleListing.write(ok(), modules).build();
+        return ModuleListing.writeAbandoned(ModuleListing.write(ok(), modules), system.abandonedModules()).build();
     }
 
     private Header inject(Exchange x, Header request) throws ProtocolException, IOException {
@@ -251,9 +252,15 @@ final class InjectionProtocol {
 
     private ModuleSpec load(Exchange x, byte[] jar, String className, ModuleType type, String name)
             throws ProtocolException {
+        String origin = "injected from " + x.peer();
         try {
-            return InjectedJar.load(jar, className, type, name, "injected from " + x.peer(), api, uploads);
-        } catch (ModuleChangeException | RuntimeException | LinkageError e) {
+            return InjectedJar.load(jar, className, type, name, origin, api, uploads, system.configureBound());
+        } catch (ModuleChangeException e) {
+            if (e.getCause() instanceof DisposableCall.CallAbandonedException stuck) {
+                system.recordAbandoned(name, className, origin, "constructor", stuck.thread());
+            }
+            throw refused(e);
+        } catch (RuntimeException | LinkageError e) {
             throw refused(e);
         }
     }
@@ -272,10 +279,15 @@ final class InjectionProtocol {
         return String.join(", ", n);
     }
 
+    /**
+     * Logs and answers a refusal. Its message may hold what the client sent (values, parameter texts,
+     * entry names of its jar), so it is escaped and cut before it reaches the log or the reply.
+     */
     private static void refuse(Exchange x, String op, ProtocolException e, boolean closing) {
-        LOG.warn("{}: {} refused ({}): {}{}", x.peer(), op, e.code().wire(), e.getMessage(),
+        String message = ClientText.message(e.getMessage());
+        LOG.warn("{}: {} refused ({}): {}{}", x.peer(), op, e.code().wire(), message,
                 closing ? "; closing the connection" : "");
-        replyQuietly(x, error(e.code(), e.getMessage()));
+        replyQuietly(x, error(e.code(), message));
     }
 
     private static void replyQuietly(Exchange x, Header reply) {
