@@ -99,7 +99,7 @@ class PathParametersTest {
     void theInjectionTokenFileIsAPathToo() throws Exception {
         Files.createDirectories(dir.resolve("config"));
         Files.writeString(dir.resolve("config/token"), "0123456789abcdef0123456789abcdef\n");
-        SystemPlan plan = assembleFile("injection.port=0\ninjection.token_file=token\n");
+        SystemPlan plan = assembleFile("ICollaborationSpace=edu.robotics.DCS\ninjection.port=0\ninjection.token_file=token\n");
         assertThat(plan.parameters().values().get("injection.token_file").text())
                 .isEqualTo(dir.resolve("config/token").toAbsolutePath().toString());
         plan.finder().close();
