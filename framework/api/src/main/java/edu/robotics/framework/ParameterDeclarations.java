@@ -38,6 +38,27 @@ public interface ParameterDeclarations {
     ParameterDeclarations choice(String key, String defaultValue, List<String> choices, String description);
 
     /**
+     * A file or directory ({@link ParameterType#PATH}): a relative value in a configuration file is
+     * resolved against that file's directory, an absolute one is kept. A default ({@code null}: optional,
+     * no default) is not resolved: it is relative to the working directory. An implementation that does
+     * not know paths (a test double written for API 1.0) treats it as {@link #string}.
+     *
+     * @since API 1.1
+     */
+    default ParameterDeclarations path(String key, String defaultValue, String description) {
+        return string(key, defaultValue, description);
+    }
+
+    /**
+     * A file or directory the configuration must give (see {@link #path}).
+     *
+     * @since API 1.1
+     */
+    default ParameterDeclarations requiredPath(String key, String description) {
+        return requiredString(key, description);
+    }
+
+    /**
      * Attaches a check of the text to a parameter declared before (its key as declared): the
      * configuration check ({@code --check}) reports a value it refuses with file and line, as it
      * reports a value of the wrong type. For what the type does not say: {@code p.string("port",
