@@ -40,7 +40,7 @@ import org.slf4j.Logger;
 public final class MqttSpace implements ICollaborationSpace {
     private static final Duration CLOSE_WAIT = Duration.ofMillis(500);
 
-    private volatile DCS local = new DCS();
+    private final DCS local = new DCS();
     private SpaceReplication replication;
     private BrokerLink link;
     private EmbeddedBroker embedded;
@@ -65,7 +65,9 @@ public final class MqttSpace implements ICollaborationSpace {
         this.log = ctx.logger();
         settings = SpaceSettings.from(ctx.parameters());
         Clock clock = ctx.clock();
-        local = new DCS(clock, (int) ctx.parameters().integer("history"));
+        // configured in place, not replaced: what subscribed before configure (the flight recorder, which
+        // starts before the modules) stays subscribed
+        local.configure(ctx);
         // the epoch tells this run of the robot from its earlier ones: the machine's real wall clock, not the
         // framework clock (a test's manual clock starts at the same time on every run)
         replication = new SpaceReplication(new SpaceReplication.Settings(settings.robot(), settings.layout(),

@@ -3,6 +3,7 @@ package edu.robotics.space.mqtt;
 import io.moquette.broker.Server;
 import io.moquette.broker.config.MemoryConfig;
 import java.io.IOException;
+import java.time.Duration;
 import java.util.Properties;
 
 /**
@@ -16,6 +17,7 @@ import java.util.Properties;
 public final class EmbeddedBroker implements AutoCloseable {
     /** Largest message the embedded broker accepts, bytes (Moquette's default is 8092). */
     static final int MAX_MESSAGE_BYTES = 1 << 20;
+    private static final Duration BIND_WAIT = Duration.ofSeconds(10);
 
     private final Server server;
     private final String host;
@@ -44,7 +46,30 @@ public final class EmbeddedBroker implements AutoCloseable {
         } catch (RuntimeException e) {
             throw new IOException("cannot start the embedded MQTT broker on " + host + ":" + port + ": " + e.getMessage(), e);
         }
-        return new EmbeddedBroker(server, host, server.getPort());
+        return new EmbeddedBroker(server, host, boundPort(server, host, port));
+    }
+
+    /**
+     * The port the broker listens on. Moquette learns it from a listener that Netty may run on its
+     * event loop after {@code startServer} has returned (0 until then), so for port 0 this waits for it.
+     */
+    private static int boundPort(Server server, String host, int asked) throws IOException {
+        long deadline = System.nanoTime() + BIND_WAIT.toNanos();
+        int bound = server.getPort();
+        while (bound == 0 && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(5);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                break;
+            }
+            bound = server.getPort();
+        }
+        if (bound == 0) {
+            server.stopServer();
+            throw new IOException("the embedded MQTT broker on " + host + ":" + asked + " did not report its port");
+        }
+        return bound;
     }
 
     public String host() {
