@@ -11,7 +11,12 @@ emulator's odometry model), and last the summary line
     visited N of M targets; F false landmarks; median landmark error E cm
 
 which scripts may parse. In a world with several robots, ``--robot NAME`` says whose run the
-recording is (default: the first robot). Exit code 0 whatever the outcome (it is a report); 1
+recording is (default: the first robot). A mission of several robots on a shared space reports all
+of them at once: ``--also NAME=RECORDING.mcap`` for each further robot; then each target's line
+says which robot visited it, a line says whether every target was visited exactly once in total,
+a line per robot gives its own visited/false/median figures, the summary line counts each target
+once over all robots, and a line gives the time until every target was visited, against a one-robot run of the same course
+when ``--baseline RECORDING.mcap TRUTH.jsonl`` names one. Exit code 0 whatever the outcome (it is a report); 1
 when a file cannot be read.
 """
 
@@ -33,6 +38,10 @@ def add_arguments(p: argparse.ArgumentParser):
     p.add_argument("truth", type=Path, help="the emulator's truth file (JSON lines)")
     p.add_argument("--tag", default="ied", help="world objects to count as targets (default: ied)")
     p.add_argument("--robot", help="the robot whose recording this is, in a world with several (default: the first)")
+    p.add_argument("--also", action="append", default=[], metavar="NAME=RECORDING",
+                   help="another robot's recording of the same mission (repeat for each robot)")
+    p.add_argument("--baseline", nargs=2, type=Path, metavar=("RECORDING", "TRUTH"),
+                   help="a one-robot run of the same course, to compare the time to visit every target")
 
 
 def world_record(truth: Path) -> dict:
@@ -175,8 +184,126 @@ def report(recording_path: Path, truth_path: Path, tag: str = "ied", robot: str 
                    "world": world["name"]}
 
 
+def _visits(world: dict, robot: str, run: recording.Run) -> list[tuple[str, float, float, float, int]]:
+    """The robot's landmarks in the world frame: (id, x, y, radius, log time)."""
+    _, start = robot_start(world, robot)
+    return [(lid, *odometry_to_world(start, x, y), r, run.landmark_times.get(lid, 0))
+            for lid, (x, y, r) in run.landmarks.items()]
+
+
+def time_to_all(targets: list[dict], visits: list[tuple[str, str, float, float, float, int]], start_ns: int
+                ) -> float | None:
+    """Seconds from the start until the last target got its first landmark; None if one never did."""
+    firsts = []
+    for t in targets:
+        times = [v[5] for v in visits if math.hypot(v[2] - t["x"], v[3] - t["y"]) <= MATCH_RADIUS_M]
+        if not times:
+            return None
+        firsts.append(min(times))
+    return (max(firsts) - start_ns) / 1e9 if firsts else None
+
+
+def fleet_report(runs: list[tuple[str, Path]], truth_path: Path, tag: str = "ied",
+                 baseline: tuple[Path, Path] | None = None) -> tuple[list[str], dict]:
+    """The report of several robots' mission on one course: which robot visited which target, whether
+    every target was visited once in total, each robot's own figures, and the time until all were
+    visited (against a one-robot baseline run when given). The last line is the usual summary over all
+    robots together: a target two robots visited counts once there (its error is its first visitor's),
+    and is named on the "visited once in total" line."""
+    world_rec = world_record(truth_path)
+    world = world_rec["world"]
+    targets = [o for o in world["objects"] if o["kind"] == "cylinder" and o.get("tag") == tag]
+    visits = []                                     # (robot, id, x, y, r, time)
+    starts = []
+    for robot, path in runs:
+        run = recording.read_run(path)
+        if run.first_time is not None:
+            starts.append(run.first_time)
+        visits += [(robot, *v) for v in _visits(world, robot, run)]
+    source = f" ({world['source']})" if world.get("source") else ""
+    counts = ", ".join(f"{r} {sum(1 for v in visits if v[0] == r)} landmarks" for r, _ in runs)
+    lines = [f"mission report: {len(targets)} targets ({tag}) in world {world['name']}{source}, "
+             f"{len(runs)} robots ({counts})"]
+    start_ns = min(starts) if starts else 0
+    used = set()
+    matched = []                                    # (robot, distance) of each robot's landmark of a target
+    errors = []                                     # per target: its first visitor's distance
+    twice = []
+    visited = 0
+    for t in targets:
+        near = [v for v in visits if (v[0], v[1]) not in used and math.hypot(v[2] - t["x"], v[3] - t["y"]) <= MATCH_RADIUS_M]
+        head = f"  {t['name']:<10} at ({t['x']:.2f}, {t['y']:.2f}) d={t['diameter'] * 100:.0f} cm:"
+        if not near:
+            lines.append(f"{head} not visited")
+            continue
+        visited += 1
+        by_robot = {}
+        for v in sorted(near, key=lambda v: math.hypot(v[2] - t["x"], v[3] - t["y"])):
+            by_robot.setdefault(v[0], v)
+        for v in by_robot.values():
+            used.add((v[0], v[1]))
+            matched.append((v[0], math.hypot(v[2] - t["x"], v[3] - t["y"])))
+        first = min(by_robot.values(), key=lambda v: v[5])
+        d = math.hypot(first[2] - t["x"], first[3] - t["y"])
+        errors.append(d)
+        who = " and ".join(f"{v[0]} (landmark {v[1]}, {math.hypot(v[2] - t['x'], v[3] - t['y']) * 100:.1f} cm off, "
+                           f"at {(v[5] - start_ns) / 1e9:.0f} s)" for v in sorted(by_robot.values(), key=lambda v: v[5]))
+        if len(by_robot) > 1:
+            twice.append(t["name"])
+        lines.append(f"{head} visited by {who}")
+    false = [v for v in visits if (v[0], v[1]) not in used]
+    for v in false:
+        lines.append(f"  false landmark {v[0]}/{v[1]} at ({v[2]:.2f}, {v[3]:.2f}), diameter {2 * v[4] * 100:.0f} cm")
+    per_robot = {}
+    for robot, _ in runs:
+        mine = sorted(d for r, d in matched if r == robot)
+        mine_false = sum(1 for v in false if v[0] == robot)
+        per_robot[robot] = {"visited": len(mine), "false": mine_false, "median_error_m": _median(mine)}
+        lines.append(f"  {robot}: visited {len(mine)} of {len(targets)} targets; {mine_false} false landmarks;"
+                     f" median landmark error {_median(mine) * 100:.1f} cm")
+    once = visited == len(targets) and not twice
+    lines.append(f"  every target visited once in total: {'yes' if once else 'no'}"
+                 + (f" (visited by more than one robot: {', '.join(twice)})" if twice else "")
+                 + ("" if visited == len(targets) else f" ({len(targets) - visited} not visited)"))
+    elapsed = time_to_all(targets, visits, start_ns)
+    timing = (f"{len(runs)} robots {elapsed:.0f} s" if elapsed is not None
+              else f"{len(runs)} robots did not visit all of them")
+    base_elapsed = None
+    if baseline is not None:
+        base_world = world_record(baseline[1])["world"]
+        base_run = recording.read_run(baseline[0])
+        base_robot = (base_world.get("robots") or [{"name": "robot1"}])[0]["name"]
+        base_visits = [(base_robot, *v) for v in _visits(base_world, base_robot, base_run)]
+        base_elapsed = time_to_all(targets, base_visits, base_run.first_time or 0)
+        timing += (f"; one robot {base_elapsed:.0f} s" if base_elapsed is not None
+                   else "; one robot did not visit all of them") + f" ({baseline[0]})"
+    lines.append(f"  time to visit all {len(targets)} targets: {timing}")
+    median = _median(sorted(errors))
+    lines.append(f"visited {visited} of {len(targets)} targets; {len(false)} false landmarks;"
+                 f" median landmark error {median * 100:.1f} cm")
+    return lines, {"targets": len(targets), "visited": visited, "false": len(false), "twice": twice,
+                   "once": once, "elapsed_s": elapsed, "baseline_s": base_elapsed, "world": world["name"],
+                   "median_error_m": median, "robots": per_robot}
+
+
+def _median(sorted_values: list[float]) -> float:
+    """The median as the one-robot report takes it (the upper middle); NaN for none."""
+    return sorted_values[len(sorted_values) // 2] if sorted_values else float("nan")
+
+
 def main(args) -> int:
     try:
+        also = getattr(args, "also", []) or []
+        if also:
+            runs = [(args.robot or robot_start(world_record(args.truth)["world"], None)[0], args.recording)]
+            for a in also:
+                name, sep, path = a.partition("=")
+                if not sep or not name or not path:
+                    raise ValueError(f"--also {a}: expected NAME=RECORDING.mcap")
+                runs.append((name, Path(path)))
+            lines, _ = fleet_report(runs, args.truth, args.tag, getattr(args, "baseline", None))
+            print("\n".join(lines))
+            return 0
         lines, _ = report(args.recording, args.truth, args.tag, getattr(args, "robot", None))
     except (OSError, ValueError, KeyError) as e:
         print(f"mission-report: {e}", file=sys.stderr)

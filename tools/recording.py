@@ -101,6 +101,8 @@ class Run:
     poses: list[tuple[int, foxglove.Pose]] = field(default_factory=list)
     objects: list[tuple[int, list[foxglove.Cylinder]]] = field(default_factory=list)
     landmarks: dict[str, tuple[float, float, float]] = field(default_factory=dict)
+    landmark_times: dict[str, int] = field(default_factory=dict)   # id -> log time of its first post
+    first_time: int | None = None                                  # log time of the first message
     laser_mount: foxglove.Pose | None = None
     corrupt: int = 0
 
@@ -235,6 +237,8 @@ def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot
         reader = make_reader(f)
         for schema, channel, message in reader.iter_messages(log_time_order=True):
             name = schema.name if schema is not None else ""
+            if run.first_time is None:
+                run.first_time = message.log_time
             try:
                 if channel.topic == pose_topic and name == foxglove.FRAME_TRANSFORM:
                     run.poses.append((message.log_time, _decode_transform(decoders, schema, channel, message).pose))
@@ -244,8 +248,9 @@ def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot
                     run.objects.append((message.log_time, foxglove.decode_scene_update(message.data)))
                 elif channel.topic.startswith("landmarks/") and channel.message_encoding == "json":
                     m = json.loads(message.data)
-                    run.landmarks[m.get("id", channel.topic)] = (float(m["x_m"]), float(m["y_m"]),
-                                                                 float(m.get("radius_m", 0)))
+                    lid = m.get("id", channel.topic)
+                    run.landmarks[lid] = (float(m["x_m"]), float(m["y_m"]), float(m.get("radius_m", 0)))
+                    run.landmark_times.setdefault(lid, message.log_time)
                 elif name in SCAN_SCHEMAS and (scan_topic is None or channel.topic == scan_topic):
                     scan_topic = channel.topic
                     run.scans.append((message.log_time, _decode_scan(decoders, schema, channel, message)))

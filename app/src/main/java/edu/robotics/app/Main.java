@@ -3,6 +3,7 @@ package edu.robotics.app;
 import edu.robotics.app.arcos.ArcosCommand;
 import edu.robotics.app.detect.DetectCommand;
 import edu.robotics.app.lms200.Lms200Command;
+import edu.robotics.app.space.BrokerCommand;
 import edu.robotics.app.space.SpaceCommand;
 import edu.robotics.bench.BenchCommand;
 import java.util.Optional;
@@ -35,6 +36,7 @@ public final class Main {
         cli.addSubcommand("arcos", new ArcosCommand());
         cli.addSubcommand("lms200", new Lms200Command());
         cli.addSubcommand("space", new SpaceCommand());
+        cli.addSubcommand("broker", new BrokerCommand());
         InjectionClientCommands.register(cli);
         cli.setExitCodeExceptionMapper(e -> 1);
         cli.setParameterExceptionHandler((ex, a) -> {

@@ -95,6 +95,11 @@ public final class ObjectAdvisor implements IAdviser {
     private static final double CORRIDOR_MARGIN_MM = 60;
     /** A scan older than this says nothing about the way ahead. */
     private static final long SCAN_MAX_AGE_NANOS = 1_000_000_000L;
+    /**
+     * An object this near another robot's shared pose is that robot's body: half the diagonal of a
+     * P3AT (626 x 505 mm: 0.40 m) plus the largest cylinder radius the demo detects (0.25 m).
+     */
+    private static final double ROBOT_CLEARANCE_M = 0.65;
 
     /** The approach task this adviser proposed last, whom it is for, and whether it gave way to another robot. */
     private record Approach(Task task, TrackedObject target, String landmarkId, TargetClaim claim, AtomicBoolean yielded) {
@@ -190,6 +195,9 @@ public final class ObjectAdvisor implements IAdviser {
             if (visited(t, landmarks)) {
                 a.visited = true;
                 continue;
+            }
+            if (shared.robotNear(context.space(), t.xM(), t.yM(), ROBOT_CLEARANCE_M).isPresent()) {
+                continue; // part of another robot's body (asked again next cycle: that robot moves on)
             }
             double d = robot.distanceToMm(t.xM() * 1000, t.yM() * 1000);
             if (shared.claimToYieldTo(context.space(), SharedTargets.tentative(t.xM(), t.yM(), d / 1000)).isPresent()) {

@@ -178,4 +178,16 @@ class ObjectAdvisorFleetTest {
         }
         assertThat(ourActiveClaims()).singleElement().satisfies(c -> assertThat(c.distanceM()).isEqualTo(2));
     }
+
+    @Test
+    void anObjectWhereAnotherRobotStandsIsThatRobotAndNotApproached() throws Exception {
+        start();
+        robot2(RobotPresence.State.LIVE);
+        // robot2 stands at (2.3, 0.2): the corner of its body is seen as an object at (2, 0); one at (0, 3) is free
+        sys.space().post("robot2", Fleet.remoteKey("robot2", Pose2D.ROBOT_POSE), new Pose2D(2300, 200, Math.PI));
+        for (int i = 0; i < 3; i++) {
+            see(2, 0, 0, 3);
+        }
+        assertThat(ourActiveClaims()).singleElement().satisfies(c -> assertThat(c.yM()).isEqualTo(3));
+    }
 }
