@@ -59,6 +59,11 @@
       <artifactId>robot-replay</artifactId>
     </dependency>
     <dependency>
+      <!-- the shared space over MQTT: latency and throughput through Mosquitto and the embedded broker -->
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-space-mqtt</artifactId>
+    </dependency>
+    <dependency>
       <!-- the bench subcommand -->
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>

@@ -41,6 +41,7 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new Lms200Figures());
         all.add(new HokuyoFigures());
         all.add(new ReplayFigures());
+        all.add(new SharedSpaceFigures());
         return all;
     }
 
