@@ -260,4 +260,39 @@ class MqttSpaceMosquittoTest {
         a.awaitUntil(() -> a.sys.latest(RobotPresence.key("bravo")).map(p -> p.state() == RobotPresence.State.OFFLINE)
                 .orElse(false), "bravo is offline");
     }
+
+    @Test
+    void aPartitionedRobotCarriesOnAloneAndMergesWhenTheLinkIsBack() throws Exception {
+        try (PartitionRelay relay = new PartitionRelay(broker.port())) {
+            SpaceRobot a = SpaceRobot.start("alpha", relay.url(), "space.reconnect_max_s", "0.5");
+            open.add(0, a);
+            SpaceRobot b = robot("bravo");
+            a.awaitConnected();
+            b.awaitConnected();
+            a.post(MapLandmark.key("object-1"), landmark("object-1", 1, 1));
+            b.awaitCaughtUpWith(a);
+
+            relay.cut(); // alpha is cut off; bravo still has the broker
+            a.awaitUntil(() -> !a.space.status().connected(), "alpha noticed it is cut off");
+            b.awaitUntil(() -> b.sys.latest(RobotPresence.key("alpha")).map(p -> p.state() == RobotPresence.State.OFFLINE)
+                    .orElse(false), "bravo learns from alpha's will that alpha is gone");
+            a.post(MapLandmark.key("object-2"), landmark("object-2", 2, 2));
+            b.post(MapLandmark.key("object-3"), landmark("object-3", 3, 3));
+            // each carries on with its own space
+            assertThat(a.sys.latest(MapLandmark.key("object-2"))).isPresent();
+            assertThat(a.remote("bravo", MapLandmark.key("object-3"))).isEmpty();
+            assertThat(b.remote("alpha", MapLandmark.key("object-2"))).isEmpty();
+
+            relay.heal();
+            a.awaitConnected();
+            a.awaitCaughtUpWith(b);
+            b.awaitCaughtUpWith(a);
+            assertThat(b.remote("alpha", MapLandmark.key("object-2"))).isPresent();
+            assertThat(a.remote("bravo", MapLandmark.key("object-3"))).isPresent();
+            assertThat(Fleet.latestFromAnyRobot(viewOf(a), MapLandmark.PREFIX)).hasSize(3);
+            assertThat(Fleet.latestFromAnyRobot(viewOf(b), MapLandmark.PREFIX)).hasSize(3);
+            b.awaitUntil(() -> b.sys.latest(RobotPresence.key("alpha")).map(RobotPresence::live).orElse(false),
+                    "alpha is live again for bravo");
+        }
+    }
 }
