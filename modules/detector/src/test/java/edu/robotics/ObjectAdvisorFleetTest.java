@@ -13,6 +13,7 @@ import edu.robotics.framework.fleet.Fleet;
 import edu.robotics.framework.fleet.RobotPresence;
 import edu.robotics.framework.motion.DriveActuator;
 import edu.robotics.framework.motion.DriveLimits;
+import edu.robotics.framework.testkit.SimulatedDrive;
 import edu.robotics.framework.testkit.TestSystem;
 import java.time.Duration;
 import java.util.ArrayList;
@@ -28,36 +29,7 @@ class ObjectAdvisorFleetTest {
     private static final Key<TargetClaim> THEIR_CLAIM = Fleet.remoteKey("robot2", TargetClaim.KEY);
     private static final Duration STEP = Duration.ofMillis(100);
 
-    /** Integrates the commanded velocities of a differential drive over each step. */
-    private static final class Drive implements DriveActuator {
-        volatile Pose2D pose = Pose2D.ORIGIN;
-        volatile double v;
-        volatile double w;
-
-        @Override
-        public void setVelocity(double velocityMmS, double turnRateRadS) {
-            v = limits().clampVelocity(velocityMmS);
-            w = limits().clampTurnRate(turnRateRadS);
-        }
-
-        @Override
-        public void stop() {
-            v = 0;
-            w = 0;
-        }
-
-        @Override
-        public DriveLimits limits() {
-            return new DriveLimits(600, 1.5);
-        }
-
-        void move(double dt) {
-            double h = pose.headingRad() + w * dt;
-            pose = new Pose2D(pose.xMm() + v * Math.cos(h) * dt, pose.yMm() + v * Math.sin(h) * dt, h);
-        }
-    }
-
-    private final Drive drive = new Drive();
+    private final SimulatedDrive drive = new SimulatedDrive(new DriveLimits(600, 1.5));
     private TestSystem sys;
     private long scan;
 
@@ -71,7 +43,7 @@ class ObjectAdvisorFleetTest {
     private void start() throws Exception {
         sys = TestSystem.builder().adviser(new ObjectAdvisor()).parameter("ObjectAdvisor.check_corridor", "false")
                 .actuator(Resource.DRIVE, DriveActuator.class, drive).build();
-        sys.post(Pose2D.ROBOT_POSE, drive.pose);
+        sys.post(Pose2D.ROBOT_POSE, drive.pose());
     }
 
     /** One step in which the robot sees objects at these world positions (m). */
@@ -80,14 +52,14 @@ class ObjectAdvisorFleetTest {
         for (int i = 0; i < xy.length; i += 2) {
             v.add(new MapVector("world", xy[i], xy[i + 1], 0.15, 0, 0, 0.003, 12, 100, 111, scan, 0));
         }
-        sys.post(MapVectors.KEY, new MapVectors(v, scan++, sys.clock().nanos(), drive.pose));
+        sys.post(MapVectors.KEY, new MapVectors(v, scan++, sys.clock().nanos(), drive.pose()));
         step();
     }
 
     private void step() {
         sys.advance(STEP);
         drive.move(STEP.toNanos() / 1e9);
-        sys.post(Pose2D.ROBOT_POSE, drive.pose);
+        sys.post(Pose2D.ROBOT_POSE, drive.pose());
     }
 
     private void robot2(RobotPresence.State state) {
@@ -135,12 +107,12 @@ class ObjectAdvisorFleetTest {
         for (int i = 0; i < 5; i++) {
             step();
         }
-        assertThat(drive.v).isPositive();
+        assertThat(drive.velocity()).isPositive();
         sys.space().post("robot2", THEIR_CLAIM, new TargetClaim(3, 0, 0.15, 1.0, true, 0));
         for (int i = 0; i < 5; i++) {
             step();
         }
-        assertThat(drive.v).isZero();
+        assertThat(drive.velocity()).isZero();
         assertThat(sys.latest(TargetClaim.KEY)).hasValueSatisfying(c -> assertThat(c.active()).isFalse());
         // robot2 visits it: it stays visited for this robot too, and nothing is posted as ours
         sys.space().post("robot2", Fleet.remoteKey("robot2", MapLandmark.key("object-7")),
@@ -165,7 +137,7 @@ class ObjectAdvisorFleetTest {
             step();
         }
         assertThat(ourActiveClaims()).isEmpty();
-        assertThat(drive.v).isZero();
+        assertThat(drive.velocity()).isZero();
     }
 
     @Test

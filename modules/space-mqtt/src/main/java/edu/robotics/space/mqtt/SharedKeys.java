@@ -14,7 +14,7 @@ import java.util.List;
  */
 public final class SharedKeys {
     /** The default list: what ObjectAdvisor needs to share targets, plus the robot's pose and detections. */
-    public static final String DEFAULT = "landmarks/,claims/,objects/,robot/pose";
+    public static final String DEFAULT = "landmarks/,claims/,objects/vectors,robot/pose";
 
     private final List<String> entries;
 

@@ -12,6 +12,7 @@ import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.motion.DriveActuator;
 import edu.robotics.framework.motion.DriveLimits;
+import edu.robotics.framework.testkit.SimulatedDrive;
 import edu.robotics.framework.testkit.TestSystem;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -42,48 +43,27 @@ class FleetApproachTest {
     private final List<Robot> robots = new ArrayList<>();
 
     /** A robot: its system, its drive, and where its frame starts on the course. */
-    private static final class Robot implements DriveActuator {
+    private static final class Robot {
         final SpaceRobot r;
         final SharedFrame origin;
-        volatile Pose2D pose = Pose2D.ORIGIN;
-        volatile double v;
-        volatile double w;
+        final SimulatedDrive drive = new SimulatedDrive(new DriveLimits(500, 1.5));
         long scan;
 
         Robot(String name, String broker, String origin) throws Exception {
             this.origin = SharedFrame.parse(origin);
             this.r = SpaceRobot.startWith(name, broker, new ManualClock(), new String[] {"space.origin", origin,
                     "ObjectAdvisor.check_corridor", "false", "ObjectAdvisor.retry_delay_s", "1"},
-                    b -> b.actuator(Resource.DRIVE, DriveActuator.class, this), new ObjectAdvisor());
+                    b -> b.actuator(Resource.DRIVE, DriveActuator.class, drive), new ObjectAdvisor());
         }
 
         TestSystem sys() {
             return r.sys;
         }
 
-        @Override
-        public void setVelocity(double velocityMmS, double turnRateRadS) {
-            v = limits().clampVelocity(velocityMmS);
-            w = limits().clampTurnRate(turnRateRadS);
-        }
-
-        @Override
-        public void stop() {
-            v = 0;
-            w = 0;
-        }
-
-        @Override
-        public DriveLimits limits() {
-            return new DriveLimits(500, 1.5);
-        }
-
         /** One step: time moves, the base moves, pose and the objects within 6 m are posted. */
         void step() {
             r.sys.advance(STEP);
-            double dt = STEP.toNanos() / 1e9;
-            double h = pose.headingRad() + w * dt;
-            pose = new Pose2D(pose.xMm() + v * Math.cos(h) * dt, pose.yMm() + v * Math.sin(h) * dt, h);
+            Pose2D pose = drive.move(STEP.toNanos() / 1e9);
             r.post(Pose2D.ROBOT_POSE, pose);
             List<MapVector> seen = new ArrayList<>();
             for (double[] o : OBJECTS) {
