@@ -270,13 +270,16 @@ def fleet_report(runs: list[tuple[str, Path]], truth_path: Path, tag: str = "ied
               else f"{len(runs)} robots did not visit all of them")
     base_elapsed = None
     if baseline is not None:
-        base_world = world_record(baseline[1])["world"]
+        base_rec = world_record(baseline[1])
+        base_world = base_rec["world"]
         base_run = recording.read_run(baseline[0])
         base_robot = (base_world.get("robots") or [{"name": "robot1"}])[0]["name"]
         base_visits = [(base_robot, *v) for v in _visits(base_world, base_robot, base_run)]
         base_elapsed = time_to_all(targets, base_visits, base_run.first_time or 0)
         timing += (f"; one robot {base_elapsed:.0f} s" if base_elapsed is not None
                    else "; one robot did not visit all of them") + f" ({baseline[0]})"
+        if (base_rec.get("odometry_model") or {}) != (world_rec.get("odometry_model") or {}):
+            timing += "; not comparable: the one-robot run had another odometry model"
     lines.append(f"  time to visit all {len(targets)} targets: {timing}")
     median = _median(sorted(errors))
     lines.append(f"visited {visited} of {len(targets)} targets; {len(false)} false landmarks;"

@@ -83,3 +83,21 @@ def test_the_command_line_takes_the_other_robots_recordings(tmp_path, capsys):
     assert "2 robots (robot1 1 landmarks, robot2 0 landmarks)" in out
     args.also = ["robot2"]
     assert mission.main(args) == 1
+
+
+def test_a_baseline_with_another_odometry_model_is_marked_not_comparable(tmp_path):
+    write_truth(tmp_path / "truth.jsonl", R1, robots=ROBOTS)
+    write_truth(tmp_path / "base-truth.jsonl", R1)
+    lines = (tmp_path / "base-truth.jsonl").read_text().splitlines()
+    lines[0] = lines[0].replace('"scale_error": 0.0075', '"scale_error": 0.0')
+    (tmp_path / "base-truth.jsonl").write_text("\n".join(lines) + "\n")
+    write_landmarks(tmp_path / "r1.mcap", [("object-1", *odometry(R1, 3.0, 1.0), 0.15)])
+    write_landmarks(tmp_path / "r2.mcap", [("object-2", *odometry(R2, 1.0, 4.0), 0.1)])
+    write_landmarks(tmp_path / "base.mcap", [("object-1", *odometry(R1, 3.0, 1.0), 0.15)])
+    runs = [("robot1", tmp_path / "r1.mcap"), ("robot2", tmp_path / "r2.mcap")]
+    text = "\n".join(mission.fleet_report(runs, tmp_path / "truth.jsonl",
+                                         baseline=(tmp_path / "base.mcap", tmp_path / "base-truth.jsonl"))[0])
+    assert "not comparable: the one-robot run had another odometry model" in text
+    same = "\n".join(mission.fleet_report(runs, tmp_path / "truth.jsonl",
+                                         baseline=(tmp_path / "base.mcap", tmp_path / "truth.jsonl"))[0])
+    assert "not comparable" not in same
