@@ -26,6 +26,7 @@
     <module>modules/space-mqtt</module>
     <module>modules/recording</module>
     <module>modules/replay</module>
+    <module>modules/live</module>
     <module>modules/bench</module>
     <module>app</module>
   </modules>
@@ -52,11 +53,18 @@
          on 4.2, checked by the space's tests against Mosquitto and Moquette) -->
     <hivemq.mqtt.version>1.4.2</hivemq.mqtt.version>
     <moquette.version>0.17</moquette.version>
+    <!-- the latency benchmarks open a pseudo-terminal's master side in-process (robot-bench only) -->
+    <jna.version>5.19.1</jna.version>
     <netty.version>4.2.21.Final</netty.version>
   </properties>
 
   <dependencyManagement>
     <dependencies>
+      <dependency>
+        <groupId>net.java.dev.jna</groupId>
+        <artifactId>jna</artifactId>
+        <version>${jna.version}</version>
+      </dependency>
       <dependency>
         <groupId>org.junit</groupId>
         <artifactId>junit-bom</artifactId>
@@ -142,6 +150,20 @@
       </dependency>
       <dependency>
         <groupId>edu.robotics</groupId>
+        <artifactId>robot-live</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <!-- the live server's WebSocket stack (robot-live; docs/live.md says why Netty), and the MQTT client
+             and embedded broker of robot-space-mqtt, which run on the same Netty -->
+        <groupId>io.netty</groupId>
+        <artifactId>netty-bom</artifactId>
+        <version>${netty.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+      <dependency>
+        <groupId>edu.robotics</groupId>
         <artifactId>robot-mcap</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>
@@ -175,13 +197,6 @@
         <artifactId>robot-replay</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>
-      </dependency>
-      <dependency>
-        <groupId>io.netty</groupId>
-        <artifactId>netty-bom</artifactId>
-        <version>${netty.version}</version>
-        <type>pom</type>
-        <scope>import</scope>
       </dependency>
       <dependency>
         <groupId>edu.robotics</groupId>
