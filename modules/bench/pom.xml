@@ -39,6 +39,13 @@
       <artifactId>robot-arcos</artifactId>
     </dependency>
     <dependency>
+      <!-- the P3AT device context of the driver's own tests, for the wire tests against the bench fakes -->
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-arcos</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>edu.robotics</groupId>
       <artifactId>robot-hokuyo</artifactId>
     </dependency>

@@ -97,7 +97,8 @@ public final class P3atBase implements SharedDevice {
         this.clock = context.clock();
         this.log = context.logger();
         this.config = config;
-        this.drive = new P3atDrive(clock, config.driver().limits());
+        // a new command wakes the loop, which writes it at once (the loop is made below, before any command)
+        this.drive = new P3atDrive(clock, config.driver().limits(), this::wakeLoop);
         this.driver = new P3atDriver(config.driver(), new DriverEvents());
         this.connectDeadline = config.connectTimeout().isZero() ? Long.MAX_VALUE
                 : clock.nanos() + config.connectTimeout().toNanos();
@@ -224,6 +225,10 @@ public final class P3atBase implements SharedDevice {
         loop.stop(Duration.ZERO, Duration.ofSeconds(2));
         connected = false;
         postHealth(clock.nanos());
+    }
+
+    private void wakeLoop() {
+        loop.wake();
     }
 
     private String noRobotMessage() {

@@ -21,7 +21,10 @@ import org.slf4j.Logger;
  * <p>Made afresh each time the loop's worker starts; not thread-safe (the loop thread calls it).
  */
 final class P3atConnection implements LinkProtocol {
-    /** How often the driver is ticked while a link is open: how soon a new drive command goes out. */
+    /**
+     * How often the driver is ticked while a link is open (keep-alive, command timeout); a new drive
+     * command does not wait for it: the drive wakes the loop ({@link #onWake}).
+     */
     static final Duration TICK = Duration.ofMillis(20);
     static final Duration FIRST_BACKOFF = Duration.ofMillis(250);
 
@@ -145,6 +148,14 @@ final class P3atConnection implements LinkProtocol {
         } else if (!linkUp && nowNanos >= reopenAt) {
             reopenAt = Long.MAX_VALUE;
             link.openLink(config.baud());
+        }
+    }
+
+    /** A new drive command (or the system became active): it goes out now, not at the next tick. */
+    @Override
+    public void onWake(long nowNanos) {
+        if (linkUp) {
+            step(nowNanos);
         }
     }
 

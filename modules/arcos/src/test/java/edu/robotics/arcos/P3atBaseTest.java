@@ -115,6 +115,20 @@ class P3atBaseTest {
     }
 
     @Test
+    void aDriveCommandGoesOutAtOnceWithoutATickOrBytesFromTheRobot() throws Exception {
+        context.clock = new edu.robotics.framework.ManualClock(); // never moves: no tick ever comes due
+        robot.sipCycleNanos = Long.MAX_VALUE / 4; // once open, the robot sends nothing
+        openOnServer();
+        base.systemActive();
+        await(() -> robot(r -> r.motorsEnabled), "ENABLE 1 reaches the robot");
+        // the link's thread has written ENABLE: it is done with the last bytes it read
+        base.drive().setVelocity(250, 0);
+        await(() -> robot(r -> r.velMmS == 250), "VEL 250 reaches the robot");
+        base.drive().stop();
+        await(() -> robot(r -> r.velMmS == 0), "the stop reaches the robot");
+    }
+
+    @Test
     void systemStoppingHasWrittenStopEnableZeroCloseWhenItReturns() throws Exception {
         openOnServer();
         base.systemActive();

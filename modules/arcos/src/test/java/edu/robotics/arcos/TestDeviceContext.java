@@ -24,9 +24,10 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * A device context for tests of {@link P3atBase} with real threads and the system clock (the link
- * I/O is real): posts are recorded, workers are plain threads, the control loop counts as healthy
- * unless told otherwise.
+ * A device context for tests of {@link P3atBase} with real threads and, unless a test sets
+ * {@link #clock} (a manual clock that never moves, say), the system clock; the link I/O is real.
+ * Posts are recorded, workers are plain threads, the control loop counts as healthy unless told
+ * otherwise.
  */
 final class TestDeviceContext implements DeviceContext {
     final TestParameters parameters = new TestParameters();
@@ -35,6 +36,8 @@ final class TestDeviceContext implements DeviceContext {
     final List<Thread> threads = new CopyOnWriteArrayList<>();
     final List<Throwable> workerFailures = new CopyOnWriteArrayList<>();
     volatile boolean loopHealthy = true;
+    /** The device's clock; set before the device is opened. */
+    volatile Clock clock = Clock.system();
 
     TestDeviceContext() {
         P3atConfig.declare(parameters);
@@ -52,7 +55,7 @@ final class TestDeviceContext implements DeviceContext {
 
     @Override
     public Clock clock() {
-        return Clock.system();
+        return clock;
     }
 
     @Override
@@ -141,7 +144,7 @@ final class TestDeviceContext implements DeviceContext {
         return new ControlLoopStatus() {
             @Override
             public long lastCycleNanos() {
-                return loopHealthy ? System.nanoTime() : Long.MIN_VALUE;
+                return loopHealthy ? clock.nanos() : Long.MIN_VALUE;
             }
 
             @Override

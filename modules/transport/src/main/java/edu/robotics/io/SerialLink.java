@@ -14,22 +14,35 @@ import org.slf4j.LoggerFactory;
  * {@link LinkLostException}. At JVM shutdown jSerialComm would close every port at once; open links
  * hold that off (bounded) until their owners have closed them, so drivers can send their last
  * commands (see {@code OpenLinks}).
+ *
+ * <p>Reads are not jSerialComm's: on Linux it waits in tenths of a second (VTIME), so a 1 ms or
+ * 20 ms read timeout returns after 100 ms, and nothing can end a read early. Instead a reader
+ * thread of the link's own ({@link InputPump}) blocks in jSerialComm's read, which returns as soon
+ * as bytes arrive, and hands them over; {@link #read} waits for them with its exact timeout and
+ * returns at once on {@link #wakeReader()}. The reader thread touches only the port's read side;
+ * the caller's thread does everything else (writes, baud changes, discards).
  */
 public final class SerialLink implements ByteLink {
     private static final long DRAIN_LIMIT_NANOS = 250_000_000L;
     /** A write that makes no progress for this long fails. */
     private static final long WRITE_STALL_NANOS = 1_000_000_000L;
+    /** jSerialComm's read timeout on the reader thread: how soon it sees a close (VTIME counts tenths). */
+    private static final int READER_TIMEOUT_MS = 100;
+    /** How long {@link #close()} waits for the reader thread to leave the port before closing it. */
+    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(500);
 
     private final SerialPort port;
     private final String path;
     private volatile int baud;
     private volatile boolean closed;
-    private int currentTimeoutMs = -1;
+
+    private final InputPump input;
 
     private SerialLink(SerialPort port, String path, int baud) {
         this.port = port;
         this.path = path;
         this.baud = baud;
+        this.input = new InputPump(path, this::readPort);
     }
 
     /** Opens a serial device at a baud rate. */
@@ -42,7 +55,8 @@ public final class SerialLink implements ByteLink {
         }
         p.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
         p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
-        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING, 100, 0);
+        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
+                READER_TIMEOUT_MS, 0);
         // openPort(0): no safety sleep; we pace ourselves and the device handshake follows anyway
         if (!p.openPort(0)) {
             throw new IOException("cannot open serial device " + path + " (error " + p.getLastErrorCode()
@@ -50,24 +64,28 @@ public final class SerialLink implements ByteLink {
         }
         SerialLink link = new SerialLink(p, path, baud);
         OpenLinks.opened(link, true);
+        link.input.start();
         return link;
+    }
+
+    /** The reader thread's read: jSerialComm's, semi-blocking (returns once bytes are there, or at its timeout). */
+    private int readPort(byte[] buffer) throws IOException {
+        int n = port.readBytes(buffer, buffer.length);
+        if (n < 0) {
+            throw new LinkLostException(closed ? description() + " is closed"
+                    : description() + ": device gone (read returned " + n + ")");
+        }
+        return n;
     }
 
     @Override
     public int read(byte[] buffer, int offset, int len, Duration timeout) throws IOException {
-        if (closed) {
-            throw new LinkLostException(description() + " is closed");
-        }
-        int ms = (int) Math.max(1, timeout.toMillis());
-        if (ms != currentTimeoutMs) {
-            port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING, ms, 0);
-            currentTimeoutMs = ms;
-        }
-        int n = port.readBytes(buffer, len, offset);
-        if (n < 0) {
-            throw new LinkLostException(description() + ": device gone (read returned " + n + ")");
-        }
-        return n;
+        return input.take(buffer, offset, len, timeout);
+    }
+
+    @Override
+    public void wakeReader() {
+        input.wake();
     }
 
     @Override
@@ -118,8 +136,14 @@ public final class SerialLink implements ByteLink {
         return baud;
     }
 
+    /**
+     * Drops what the reader thread read and the caller did not take, and what the OS holds. A read of
+     * the reader thread that returns after this call keeps its bytes (they may be the reply to what
+     * the caller writes next); one that returned before is dropped.
+     */
     @Override
     public void discardInput() {
+        input.discard();
         port.flushIOBuffers();
     }
 
@@ -129,13 +153,18 @@ public final class SerialLink implements ByteLink {
     }
 
     @Override
-    public void close() {
-        if (!closed) {
-            closed = true;
-            drainOutput();
-            port.closePort();
-            OpenLinks.closed(this);
+    public synchronized void close() {
+        if (closed) {
+            return;
         }
+        closed = true;
+        input.close();
+        drainOutput();
+        // the reader leaves jSerialComm's read within its timeout; closing the port under it could
+        // let it read from a descriptor the OS has already given to another file
+        input.awaitExit(READER_EXIT_LIMIT);
+        port.closePort();
+        OpenLinks.closed(this);
     }
 
     /**

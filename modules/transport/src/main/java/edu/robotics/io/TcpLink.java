@@ -12,12 +12,23 @@ import java.time.Duration;
 /**
  * A {@link ByteLink} over a TCP connection (serial-to-TCP bridge, emulator, MobileSim). An open link
  * holds JVM shutdown off (bounded) until its owner closed it (see {@code OpenLinks}).
+ *
+ * <p>The socket is read by the link's own reader thread ({@link InputPump}), so {@link #read} waits
+ * on what it hands over and {@link #wakeReader()} ends that wait at once. (A non-blocking NIO channel
+ * with a selector would wake too, but an NIO channel is closed by an interrupt of the thread using
+ * it, and the driver loop's thread is interrupted when it is told to stop, just before it writes the
+ * robot's STOP: a plain socket's streams are not.)
  */
 public final class TcpLink implements ByteLink {
+    /** The reader thread's socket timeout: a read this long with nothing looks again (close ends it anyway). */
+    private static final int READER_TIMEOUT_MS = 1000;
+    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(500);
+
     private final Socket socket;
     private final InputStream in;
     private final OutputStream out;
     private final String description;
+    private final InputPump input;
     private volatile boolean closed;
 
     private TcpLink(Socket socket, String description) throws IOException {
@@ -25,6 +36,8 @@ public final class TcpLink implements ByteLink {
         this.in = socket.getInputStream();
         this.out = socket.getOutputStream();
         this.description = description;
+        socket.setSoTimeout(READER_TIMEOUT_MS);
+        this.input = new InputPump(description, this::readSocket);
     }
 
     /** Connects, waiting at most {@code connectTimeout}. */
@@ -35,6 +48,7 @@ public final class TcpLink implements ByteLink {
             s.connect(new InetSocketAddress(host, port), (int) Math.max(1, connectTimeout.toMillis()));
             TcpLink link = new TcpLink(s, "tcp://" + host + ":" + port);
             OpenLinks.opened(link, false);
+            link.input.start();
             return link;
         } catch (IOException e) {
             s.close();
@@ -42,14 +56,10 @@ public final class TcpLink implements ByteLink {
         }
     }
 
-    @Override
-    public int read(byte[] buffer, int offset, int len, Duration timeout) throws IOException {
-        if (closed) {
-            throw new LinkLostException(description + " is closed");
-        }
+    /** The reader thread's read. */
+    private int readSocket(byte[] buffer) throws IOException {
         try {
-            socket.setSoTimeout((int) Math.max(1, timeout.toMillis()));
-            int n = in.read(buffer, offset, len);
+            int n = in.read(buffer, 0, buffer.length);
             if (n < 0) {
                 throw new LinkLostException(description + ": peer closed the connection");
             }
@@ -57,8 +67,19 @@ public final class TcpLink implements ByteLink {
         } catch (SocketTimeoutException e) {
             return 0;
         } catch (SocketException e) {
-            throw new LinkLostException(description + ": " + e.getMessage(), e);
+            throw closed ? new LinkLostException(description + " is closed")
+                    : new LinkLostException(description + ": " + e.getMessage(), e);
         }
+    }
+
+    @Override
+    public int read(byte[] buffer, int offset, int len, Duration timeout) throws IOException {
+        return input.take(buffer, offset, len, timeout);
+    }
+
+    @Override
+    public void wakeReader() {
+        input.wake();
     }
 
     @Override
@@ -89,15 +110,13 @@ public final class TcpLink implements ByteLink {
         return 0;
     }
 
+    /**
+     * Drops what the reader thread has read and not handed over. The socket itself holds nothing
+     * more: the reader thread takes bytes as they arrive.
+     */
     @Override
-    public void discardInput() throws IOException {
-        int n;
-        while ((n = in.available()) > 0) {
-            long skipped = in.skip(n);
-            if (skipped <= 0) {
-                break;
-            }
-        }
+    public void discardInput() {
+        input.discard();
     }
 
     @Override
@@ -107,12 +126,17 @@ public final class TcpLink implements ByteLink {
 
     @Override
     public void close() {
+        if (closed) {
+            return;
+        }
         closed = true;
+        input.close();
         try {
-            socket.close();
+            socket.close(); // ends the reader thread's read
         } catch (IOException ignored) {
             // closing a socket that is already broken: nothing left to release
         }
+        input.awaitExit(READER_EXIT_LIMIT);
         OpenLinks.closed(this);
     }
 }

@@ -11,6 +11,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Assumptions;
@@ -82,6 +83,40 @@ class SerialLinkPtyTest {
             byte[] buf = new byte[8];
             assertThat(readFully(link, buf, 3)).isEqualTo(3);
             assertThat(buf).startsWith((byte) 0x15, (byte) 0x80, (byte) 0x02);
+        }
+    }
+
+    @Test
+    void aWakeUpEndsAReadThatWaitsForBytesThatDoNotCome() throws Exception {
+        try (ByteLink link = ByteLinks.open(slave, 9600)) {
+            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
+                try {
+                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+                } catch (IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+            link.wakeReader(); // while the read waits, or just before it: either way it returns
+            assertThat(read.get(10, TimeUnit.SECONDS)).isZero();
+            // and the link reads on after it
+            link.write(new byte[] {0x01, 0x02});
+            byte[] buf = new byte[8];
+            assertThat(readFully(link, buf, 2)).isEqualTo(2);
+            assertThat(buf).startsWith((byte) 0x02, (byte) 0x01);
+        }
+    }
+
+    @Test
+    void aWakeUpWithNoReadWaitingEndsTheNextRead() throws Exception {
+        try (ByteLink link = ByteLinks.open(slave, 9600)) {
+            link.wakeReader();
+            assertThat(CompletableFuture.supplyAsync(() -> {
+                try {
+                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+                } catch (IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            }).get(10, TimeUnit.SECONDS)).isZero();
         }
     }
 

@@ -7,6 +7,8 @@ import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
 import java.time.Duration;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 
 class TcpLinkTest {
@@ -51,6 +53,62 @@ class TcpLinkTest {
                     link.read(buf, 0, 4, Duration.ofMillis(100));
                 }
             }).isInstanceOf(LinkLostException.class).hasMessageContaining("peer closed");
+        }
+    }
+
+    @Test
+    void aWakeUpEndsAReadThatWaitsForBytesThatDoNotCome() throws Exception {
+        try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
+             ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
+             Socket peer = server.accept()) {
+            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
+                try {
+                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+            link.wakeReader(); // while the read waits, or just before it: either way it returns
+            assertThat(read.get(10, TimeUnit.SECONDS)).isZero();
+            // and the link reads on after it
+            peer.getOutputStream().write(0x42);
+            byte[] buf = new byte[4];
+            assertThat(link.read(buf, 0, 4, Duration.ofSeconds(10))).isEqualTo(1);
+            assertThat(buf[0]).isEqualTo((byte) 0x42);
+        }
+    }
+
+    @Test
+    void aWakeUpWithNoReadWaitingEndsTheNextRead() throws Exception {
+        try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
+             ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
+             Socket peer = server.accept()) {
+            link.wakeReader();
+            assertThat(CompletableFuture.supplyAsync(() -> {
+                try {
+                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            }).get(10, TimeUnit.SECONDS)).isZero();
+        }
+    }
+
+    @Test
+    void closingTheLinkEndsAReadInProgress() throws Exception {
+        try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
+             ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
+             Socket peer = server.accept()) {
+            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
+                try {
+                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+            link.close();
+            assertThatThrownBy(() -> read.get(10, TimeUnit.SECONDS)).hasCauseInstanceOf(java.io.UncheckedIOException.class)
+                    .hasRootCauseInstanceOf(LinkLostException.class);
         }
     }
 

@@ -15,7 +15,8 @@ import java.util.concurrent.TimeUnit;
 
 /**
  * A Pioneer P3AT for the latency benchmarks, in real time on a {@link DeviceEnd}: it answers the
- * SYNC0-SYNC2 handshake, OPEN and CONFIG, sends a SIP every 100 ms once open (as the robot does),
+ * SYNC0-SYNC2 handshake, OPEN and CONFIG, sends a SIP every 100 ms once open (as the robot does;
+ * or none, for tests that must see the driver write without being prompted by the robot's bytes),
  * and an extra one whenever the benchmark asks ({@link #sendSip}, with bumper bits), and hands every
  * command the driver sends to the benchmark with the time its last byte was read. It does not move:
  * the benchmarks look at the commands, not at odometry. The protocol's corner cases are the
@@ -35,13 +36,24 @@ public final class BenchP3at extends DeviceThread {
 
     private final Thread sipTimer;
     private final PacketReader packets;
+    private final boolean periodicSips;
     private final BlockingQueue<Received> received = new LinkedBlockingQueue<>();
     private volatile boolean open;
     private int syncStep;
     private long readNanos;
 
+    /** A robot that sends a SIP every 100 ms once open. */
     public BenchP3at(DeviceEnd end) {
+        this(end, true);
+    }
+
+    /**
+     * @param periodicSips whether it sends a SIP every 100 ms once open; without, it sends only what
+     *                     the handshake needs and what {@link #sendSip} asks for
+     */
+    public BenchP3at(DeviceEnd end, boolean periodicSips) {
         super(end, "bench-p3at");
+        this.periodicSips = periodicSips;
         this.packets = new PacketReader((b, o, l) -> handle(CommandPacket.decode(b, o, l)));
         sipTimer = new Thread(this::sips, "bench-p3at-sip");
         sipTimer.setDaemon(true);
@@ -106,7 +118,7 @@ public final class BenchP3at extends DeviceThread {
                 continue;
             }
             next += SIP_PERIOD_NANOS;
-            if (open) {
+            if (open && periodicSips) {
                 write(sip(0));
             }
         }

@@ -11,6 +11,7 @@ import java.time.Duration;
 import java.util.Arrays;
 import java.util.Objects;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Function;
 import org.slf4j.Logger;
@@ -27,6 +28,11 @@ import org.slf4j.Logger;
  * <p>Without a link the loop waits in real-time slices of at most the read slice, so a close request
  * is seen at once and a manual clock (in tests) is looked at again soon. The protocol is made afresh
  * by the factory each time the worker (re)starts.
+ *
+ * <p>{@link #wake()} ends the loop's wait at once, with a link ({@link ByteLink#wakeReader()}) or
+ * without, and has the loop call {@link LinkProtocol#onWake}: this is how a command another thread
+ * left for the protocol (a drive command, a close request) reaches the wire without waiting for the
+ * next deadline or the device's next bytes.
  *
  * <p>Thread-safety: {@link #requestClose}, {@link #awaitFinished}, {@link #abortLink},
  * {@link #wake}, {@link #linkOpen}, {@link #writingForNanos} and {@link #stop} may be called from any thread;
@@ -66,7 +72,8 @@ public final class DriverLoop implements Workers.Worker {
 
     private volatile boolean closeRequested;
     private volatile Workers.WorkerHandle worker;
-    private boolean wakeRequested; // guarded by idle
+    /** A {@link #wake()} the loop has not answered yet (set before the link or the idle wait is woken). */
+    private final AtomicBoolean woken = new AtomicBoolean();
 
     // confined to the loop thread
     private boolean healthDirty;
@@ -158,10 +165,18 @@ public final class DriverLoop implements Workers.Worker {
         return link.writingForNanos();
     }
 
-    /** Makes a loop waiting without a link look at the clock and its protocol again at once. */
+    /**
+     * Makes the loop stop waiting (for bytes on its link, or for a link) and call
+     * {@link LinkProtocol#onWake} at once, then look at the clock and its protocol again; any thread.
+     * Wake-ups that come while the loop is busy are answered once, after what it is doing.
+     */
     public void wake() {
+        woken.set(true);
+        ByteLink l = link.current();
+        if (l != null) {
+            l.wakeReader();
+        }
         synchronized (idle) {
-            wakeRequested = true;
             idle.notifyAll();
         }
     }
@@ -219,6 +234,10 @@ public final class DriverLoop implements Workers.Worker {
             }
             if (link.takeOpenRequest()) {
                 link.open(p, clock);
+                continue;
+            }
+            if (woken.getAndSet(false)) {
+                p.onWake(now);
                 continue;
             }
             long wait = Math.max(MIN_READ_WAIT_NANOS, Math.min(readSliceNanos, p.nextDeadlineNanos() - now));
@@ -283,10 +302,9 @@ public final class DriverLoop implements Workers.Worker {
     /** Waits at most {@code nanos}, and never more than the read slice of real time; woken by {@link #wake}. */
     private void waitWithoutLink(long nanos) throws InterruptedException {
         synchronized (idle) {
-            if (!wakeRequested) {
+            if (!woken.get()) {
                 idle.wait(Math.max(1, Math.min(nanos, readSliceNanos) / 1_000_000));
             }
-            wakeRequested = false;
         }
     }
 

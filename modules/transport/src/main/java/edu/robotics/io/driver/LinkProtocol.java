@@ -35,6 +35,14 @@ public interface LinkProtocol {
     /** The time {@link #nextDeadlineNanos()} named has come. */
     void onTick(long nowNanos);
 
+    /**
+     * {@link DriverLoop#wake()} was called: something the protocol reads from another thread has
+     * changed (a new command to send), so it may act now instead of at its next deadline. Called once
+     * for any number of wake-ups since the last call; the default does nothing.
+     */
+    default void onWake(long nowNanos) {
+    }
+
     /** When the protocol next needs {@link #onTick}; {@link Long#MAX_VALUE} when only bytes matter. */
     long nextDeadlineNanos();
 

@@ -122,6 +122,28 @@ class DriverLoopTest {
     }
 
     @Test
+    void aWakeUpEndsTheWaitForBytesSoTheProtocolWritesAtOnce() throws Exception {
+        PipeLink link = new PipeLink("pipe-1", 0);
+        links.add(link);
+        // the device sends nothing, no deadline comes on the manual clock, and a read waits up to an hour
+        DriverLoop loop = start(b -> b.readSlice(Duration.ofHours(1))).driverLoop();
+        await(() -> saw("opened pipe-1"), "the link is opened");
+        module.protocol.toSend = "GO";
+        loop.wake();
+        await(() -> texts(link).contains("GO"), "the protocol's write on the wake-up reaches the link");
+    }
+
+    @Test
+    void aCloseRequestEndsTheWaitForBytes() throws Exception {
+        PipeLink link = new PipeLink("pipe-1", 0);
+        links.add(link);
+        DriverLoop loop = start(b -> b.readSlice(Duration.ofHours(1))).driverLoop();
+        await(() -> saw("opened pipe-1"), "the link is opened");
+        loop.requestClose();
+        await(() -> texts(link).contains("BYE"), "the close sequence is written without waiting for a read to end");
+    }
+
+    @Test
     void aLostLinkIsClosedAndReportedAndOpenedAgainWhenTheProtocolAsks() throws Exception {
         PipeLink first = new PipeLink("pipe-1", 0);
         PipeLink second = new PipeLink("pipe-2", 0);

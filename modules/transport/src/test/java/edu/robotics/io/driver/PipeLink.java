@@ -22,6 +22,7 @@ final class PipeLink implements ByteLink {
     private final List<byte[]> writes = new ArrayList<>();
     private boolean closed;
     private boolean peerGone;
+    private boolean wakeRequested;
     private boolean failWrites;
     private boolean blockWrites;
     private int blockedWrites;
@@ -67,7 +68,7 @@ final class PipeLink implements ByteLink {
     @Override
     public synchronized int read(byte[] buffer, int offset, int len, Duration timeout) throws IOException {
         long end = System.nanoTime() + timeout.toNanos();
-        while (pending.size() == 0 && !closed && !peerGone) {
+        while (pending.size() == 0 && !closed && !peerGone && !wakeRequested) {
             long left = end - System.nanoTime();
             if (left <= 0) {
                 return 0;
@@ -79,6 +80,7 @@ final class PipeLink implements ByteLink {
                 throw new java.io.InterruptedIOException("interrupted");
             }
         }
+        wakeRequested = false;
         if (closed || peerGone) {
             throw new LinkLostException(name + (closed ? " is closed" : ": peer gone"));
         }
@@ -88,6 +90,12 @@ final class PipeLink implements ByteLink {
         pending.reset();
         pending.write(all, n, all.length - n);
         return n;
+    }
+
+    @Override
+    public synchronized void wakeReader() {
+        wakeRequested = true;
+        notifyAll();
     }
 
     @Override

@@ -9,7 +9,8 @@ import java.util.concurrent.CopyOnWriteArrayList;
  * A protocol for loop tests, sans-IO like the real ones: it asks for the link at start, again right
  * after a loss, and 10 ms (on the clock) after a failed open; it answers each received chunk "PING"
  * with "PONG", throws on "CRASH", writes "BYE" on a close request and ends when "OK" comes back (or at
- * once without a link). Everything the loop tells it is recorded as text and announced to
+ * once without a link), and on a wake-up writes what the test left in {@link #toSend} (the way a driver
+ * writes a command another thread gave it). Everything the loop tells it is recorded as text and announced to
  * {@link Eventually}.
  */
 final class ScriptedProtocol implements LinkProtocol {
@@ -18,6 +19,8 @@ final class ScriptedProtocol implements LinkProtocol {
     private final int baud;
     volatile long deadline = Long.MAX_VALUE;
     volatile boolean endWithoutWaitingForOk;
+    /** Written at the next wake-up, then cleared; set by the test's thread. */
+    volatile String toSend;
     private long retryAt = Long.MAX_VALUE;
     private boolean linkUp;
     private boolean closing;
@@ -100,6 +103,16 @@ final class ScriptedProtocol implements LinkProtocol {
         if (nowNanos >= deadline) {
             deadline = Long.MAX_VALUE;
             record("tick");
+        }
+    }
+
+    @Override
+    public void onWake(long nowNanos) {
+        record("wake");
+        String s = toSend;
+        if (s != null && linkUp) {
+            toSend = null;
+            link.write(s.getBytes(StandardCharsets.US_ASCII));
         }
     }
 
