@@ -48,7 +48,7 @@ public final class P3atBase implements SharedDevice {
 
     /**
      * The longest {@link #systemStopping()} waits for the loop thread to have written the stop
-     * sequence. It takes a read slice and a write; the rest is for a machine so loaded that the
+     * sequence. It takes a wake-up and a write; the rest is for a machine so loaded that the
      * thread waits to be scheduled. (The framework calls it on a thread of its own and does not wait
      * for it beyond its own bound; the loop thread still writes the sequence when it runs.)
      */

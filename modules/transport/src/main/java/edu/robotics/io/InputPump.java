@@ -31,6 +31,12 @@ final class InputPump {
         int read(byte[] buffer) throws IOException;
     }
 
+    /**
+     * The reader threads' own group, under the JVM's top group: a link opened from a module's worker
+     * is not a thread the module started (the framework lists and interrupts those), it is the link's.
+     */
+    private static final ThreadGroup READERS = new ThreadGroup(topGroup(), "link readers");
+
     /** Bytes held that the caller has not taken; then the reader stops reading (the OS buffers). */
     private static final int RING_BYTES = 64 * 1024;
 
@@ -52,8 +58,16 @@ final class InputPump {
     InputPump(String name, Source source) {
         this.name = name;
         this.source = source;
-        this.thread = new Thread(this::pump, "link-reader " + name);
+        this.thread = new Thread(READERS, this::pump, "link-reader " + name);
         thread.setDaemon(true);
+    }
+
+    private static ThreadGroup topGroup() {
+        ThreadGroup g = Thread.currentThread().getThreadGroup();
+        while (g.getParent() != null) {
+            g = g.getParent();
+        }
+        return g;
     }
 
     void start() {

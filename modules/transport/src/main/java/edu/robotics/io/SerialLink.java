@@ -29,7 +29,7 @@ public final class SerialLink implements ByteLink {
     /** jSerialComm's read timeout on the reader thread: how soon it sees a close (VTIME counts tenths). */
     private static final int READER_TIMEOUT_MS = 100;
     /** How long {@link #close()} waits for the reader thread to leave the port before closing it. */
-    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(500);
+    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(200);
 
     private final SerialPort port;
     private final String path;

@@ -22,7 +22,7 @@ import java.time.Duration;
 public final class TcpLink implements ByteLink {
     /** The reader thread's socket timeout: a read this long with nothing looks again (close ends it anyway). */
     private static final int READER_TIMEOUT_MS = 1000;
-    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(500);
+    private static final Duration READER_EXIT_LIMIT = Duration.ofMillis(200);
 
     private final Socket socket;
     private final InputStream in;
