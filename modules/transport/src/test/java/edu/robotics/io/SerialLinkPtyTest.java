@@ -73,6 +73,17 @@ class SerialLinkPtyTest {
         return n;
     }
 
+    /** A read that waits up to an hour, on another thread. */
+    private static CompletableFuture<Integer> readForAnHour(ByteLink link) {
+        return CompletableFuture.supplyAsync(() -> {
+            try {
+                return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+            } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        });
+    }
+
     @Test
     void passesBytesBothWaysAndChangesBaud() throws Exception {
         try (ByteLink link = ByteLinks.open(slave, 9600)) {
@@ -89,13 +100,7 @@ class SerialLinkPtyTest {
     @Test
     void aWakeUpEndsAReadThatWaitsForBytesThatDoNotCome() throws Exception {
         try (ByteLink link = ByteLinks.open(slave, 9600)) {
-            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
-                try {
-                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
-                } catch (IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            });
+            CompletableFuture<Integer> read = readForAnHour(link);
             link.wakeReader(); // while the read waits, or just before it: either way it returns
             assertThat(read.get(10, TimeUnit.SECONDS)).isZero();
             // and the link reads on after it
@@ -110,13 +115,7 @@ class SerialLinkPtyTest {
     void aWakeUpWithNoReadWaitingEndsTheNextRead() throws Exception {
         try (ByteLink link = ByteLinks.open(slave, 9600)) {
             link.wakeReader();
-            assertThat(CompletableFuture.supplyAsync(() -> {
-                try {
-                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
-                } catch (IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            }).get(10, TimeUnit.SECONDS)).isZero();
+            assertThat(readForAnHour(link).get(10, TimeUnit.SECONDS)).isZero();
         }
     }
 

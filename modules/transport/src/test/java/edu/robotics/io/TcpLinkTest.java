@@ -13,6 +13,17 @@ import org.junit.jupiter.api.Test;
 
 class TcpLinkTest {
 
+    /** A read that waits up to an hour, on another thread. */
+    private static CompletableFuture<Integer> readForAnHour(ByteLink link) {
+        return CompletableFuture.supplyAsync(() -> {
+            try {
+                return link.read(new byte[16], 0, 16, Duration.ofHours(1));
+            } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        });
+    }
+
     @Test
     void passesBytesBothWaysAndTimesOutWithZero() throws Exception {
         try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
@@ -61,13 +72,7 @@ class TcpLinkTest {
         try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
              ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
              Socket peer = server.accept()) {
-            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
-                try {
-                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            });
+            CompletableFuture<Integer> read = readForAnHour(link);
             link.wakeReader(); // while the read waits, or just before it: either way it returns
             assertThat(read.get(10, TimeUnit.SECONDS)).isZero();
             // and the link reads on after it
@@ -84,13 +89,7 @@ class TcpLinkTest {
              ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
              Socket peer = server.accept()) {
             link.wakeReader();
-            assertThat(CompletableFuture.supplyAsync(() -> {
-                try {
-                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            }).get(10, TimeUnit.SECONDS)).isZero();
+            assertThat(readForAnHour(link).get(10, TimeUnit.SECONDS)).isZero();
         }
     }
 
@@ -99,13 +98,7 @@ class TcpLinkTest {
         try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
              ByteLink link = ByteLinks.open("tcp://127.0.0.1:" + server.getLocalPort(), 9600);
              Socket peer = server.accept()) {
-            CompletableFuture<Integer> read = CompletableFuture.supplyAsync(() -> {
-                try {
-                    return link.read(new byte[16], 0, 16, Duration.ofHours(1));
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            });
+            CompletableFuture<Integer> read = readForAnHour(link);
             link.close();
             assertThatThrownBy(() -> read.get(10, TimeUnit.SECONDS)).hasCauseInstanceOf(java.io.UncheckedIOException.class)
                     .hasRootCauseInstanceOf(LinkLostException.class);
