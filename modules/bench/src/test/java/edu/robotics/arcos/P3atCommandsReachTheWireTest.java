@@ -8,8 +8,6 @@ import edu.robotics.bench.devices.DeviceEnd;
 import edu.robotics.bench.devices.PtyDeviceEnd;
 import edu.robotics.bench.devices.TcpDeviceEnd;
 import edu.robotics.framework.ManualClock;
-import java.util.ArrayList;
-import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -43,30 +41,28 @@ class P3atCommandsReachTheWireTest {
             try {
                 robot.clearCommands();
                 base.systemActive();
-                assertThat(next(robot, Command.ENABLE)).as("ENABLE 1 once the system is active").isEqualTo(1);
+                assertThat(next(robot, Command.ENABLE).value()).as("ENABLE 1 once the system is active").isEqualTo(1);
                 base.drive().setVelocity(300, 0);
-                assertThat(next(robot, Command.VEL)).as("the task's VEL").isEqualTo(300);
+                assertThat(next(robot, Command.VEL).value()).as("the task's VEL").isEqualTo(300);
                 base.drive().stop();
-                assertThat(next(robot, Command.VEL)).as("the task's stop").isZero();
+                assertThat(next(robot, Command.VEL).value()).as("the task's stop").isZero();
             } finally {
                 base.close();
             }
-            List<String> last = new ArrayList<>();
-            BenchP3at.Received r;
-            while ((r = robot.nextCommand(0)) != null) {
-                last.add(r.command().toString());
-            }
-            assertThat(last).as("the stop sequence on close").anyMatch(c -> c.contains("CLOSE"));
+            // the stop sequence on close, in order (the fake may read it after close() returned)
+            next(robot, Command.STOP);
+            assertThat(next(robot, Command.ENABLE).value()).as("ENABLE 0 after STOP").isZero();
+            next(robot, Command.CLOSE);
         }
     }
 
-    /** The argument of the next {@code command} the robot reads, skipping others; fails after the limit. */
-    private static int next(BenchP3at robot, Command command) throws InterruptedException {
+    /** The next {@code command} the robot reads, skipping others; fails after the limit. */
+    private static CommandPacket next(BenchP3at robot, Command command) throws InterruptedException {
         long end = System.nanoTime() + LIMIT_MS * 1_000_000L;
         while (System.nanoTime() < end) {
             BenchP3at.Received r = robot.nextCommand(Math.max(1, (end - System.nanoTime()) / 1_000_000L));
             if (r != null && r.command().is(command)) {
-                return r.command().value();
+                return r.command();
             }
         }
         throw new AssertionError("no " + command + " reached the robot within " + LIMIT_MS + " ms");
