@@ -38,6 +38,7 @@ public final class RandomWalkAdviser implements IAdviser {
     private double freshness;
     private int priority;
     private int escapePriority;
+    private boolean reactOnScans;
     private Task forwardLeg;
     private Task escape;
     private long lastBumpNanos = Long.MIN_VALUE;
@@ -53,6 +54,9 @@ public final class RandomWalkAdviser implements IAdviser {
         p.integer("priority", 1, -1000, 1000, "priority of the wandering tasks (low: anything purposeful wins)");
         p.integer("escape_priority", 100, -1000, 1000, "priority of backing away after a bumper press (high: it"
                 + " interrupts any task that drove into something)");
+        p.bool("react_on_scans", true, "look for an obstacle ahead as soon as a laser scan or sonar reading is"
+                + " posted (a control cycle per scan; the reaction then waits for no periodic cycle), not only at the"
+                + " control loop's rate");
         p.optionalInteger("seed", Long.MIN_VALUE, Long.MAX_VALUE, "random seed, for repeatable runs");
     }
 
@@ -82,12 +86,16 @@ public final class RandomWalkAdviser implements IAdviser {
         freshness = p.real("sensor_max_age_s") * 1e9;
         priority = (int) p.integer("priority");
         escapePriority = (int) p.integer("escape_priority");
+        reactOnScans = p.bool("react_on_scans");
         random = p.optionalInteger("seed").isPresent() ? new Random(p.optionalInteger("seed").getAsLong()) : new Random();
     }
 
     @Override
     public Set<Key<?>> watchedKeys() {
-        return Set.of(BumperState.KEY);
+        // the bumpers always: a bump is answered at once. The range sensors too by default, so an
+        // obstacle that ends a forward leg is seen in the cycle its scan triggers rather than up to a
+        // control period later (100 ms at 10 Hz, the whole of the scan-to-command latency otherwise).
+        return reactOnScans ? Set.of(BumperState.KEY, LaserRangeScanData.KEY, SonarReadings.KEY) : Set.of(BumperState.KEY);
     }
 
     @Override

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import edu.robotics.framework.Resource;
 import edu.robotics.framework.data.BumperState;
+import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.SonarReadings;
 import edu.robotics.framework.motion.DriveActuator;
 import edu.robotics.framework.motion.DriveLimits;
@@ -149,6 +150,53 @@ class RandomWalkAdviserTest {
                 sys.advance(Duration.ofMillis(100));
             }
             assertThat(drive.commands).allMatch(c -> c[0] <= 0, "never drives forward into the obstacle");
+        }
+    }
+
+    /** A 181-beam scan over 180 degrees with everything at 4 m but the front 20 degrees at {@code frontMm}. */
+    private static LaserRangeScanData scan(int frontMm, long nanos) {
+        int[] mm = new int[181];
+        for (int i = 0; i < mm.length; i++) {
+            mm[i] = Math.abs(i - 90) <= 10 ? frontMm : 4000;
+        }
+        return LaserRangeScanData.builder().rangesMm(mm).startAngleRad(-Math.PI / 2).angleStepRad(Math.toRadians(1))
+                .maxRangeMm(8183).acquisitionNanos(nanos).build();
+    }
+
+    /** Advances the control loop until the adviser has the robot on a forward leg. */
+    private static void untilDrivingForward(TestSystem sys, RecordingDrive drive) {
+        for (int i = 0; i < 600 && (drive.commands.isEmpty() || drive.last()[0] <= 0); i++) {
+            sys.post(LaserRangeScanData.KEY, scan(4000, sys.clock().nanos()));
+            sys.advance(Duration.ofMillis(100));
+        }
+        assertThat(drive.last()[0]).as("a forward leg").isPositive();
+    }
+
+    @Test
+    void anObstacleInANewScanEndsAForwardLegInTheCycleThatScanTriggers() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = system(drive, 5)) {
+            untilDrivingForward(sys, drive);
+            sys.post(LaserRangeScanData.KEY, scan(300, sys.clock().nanos()));
+            // no time has passed: no periodic cycle ran, the scan's own cycle turned the robot
+            assertThat(drive.last()[0]).isZero();
+            assertThat(drive.last()[1]).isNotZero();
+        }
+    }
+
+    @Test
+    void withoutReactOnScansTheObstacleWaitsForThePeriodicCycle() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = TestSystem.builder().adviser(new RandomWalkAdviser())
+                .parameter("RandomWalkAdviser.seed", "5").parameter("RandomWalkAdviser.react_on_scans", "false")
+                .actuator(Resource.DRIVE, DriveActuator.class, drive).build()) {
+            untilDrivingForward(sys, drive);
+            int before = drive.commands.size();
+            sys.post(LaserRangeScanData.KEY, scan(300, sys.clock().nanos()));
+            assertThat(drive.commands).hasSize(before);
+            sys.advance(Duration.ofMillis(100));
+            assertThat(drive.last()[0]).isZero();
+            assertThat(drive.last()[1]).isNotZero();
         }
     }
 }
