@@ -18,7 +18,7 @@
   <properties>
     <!-- The API version plugins declare in their manifest (Robot-Api-Version, docs/architecture.md):
          raise the minor for an addition, the major for a change that breaks a compiled plugin. -->
-    <robot.api.version>1.0</robot.api.version>
+    <robot.api.version>1.1</robot.api.version>
   </properties>
 
   <dependencies>

@@ -32,4 +32,15 @@ public interface ParameterDeclarations {
     ParameterDeclarations bool(String key, boolean defaultValue, String description);
 
     ParameterDeclarations choice(String key, String defaultValue, List<String> choices, String description);
+
+    /**
+     * A planar pose or mounting written {@code X_MM,Y_MM,HEADING_DEG} ({@code lms200.mount=160,0,0}),
+     * read with {@link Parameters#pose}; the runtime checks the form when it reads the configuration
+     * (also under {@code --check}). Declarations that know no pose type take it as text.
+     *
+     * @param defaultValue the default in the same form, or null: optional, no default
+     */
+    default ParameterDeclarations pose(String key, String defaultValue, String description) {
+        return string(key, defaultValue, description);
+    }
 }

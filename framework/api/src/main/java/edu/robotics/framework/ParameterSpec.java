@@ -81,6 +81,14 @@ public record ParameterSpec(String key, ParameterType type, String defaultValue,
                 }
                 return inRange(d) ? null : key + "=" + v + " is out of range: expected " + rangeText();
             }
+            case POSE:
+                try {
+                    edu.robotics.framework.data.Pose2D.parse(v);
+                    return null;
+                } catch (IllegalArgumentException e) {
+                    return key + "=" + v + ": " + e.getMessage() + (description.isEmpty() ? "" : " (" + description
+                            + ")");
+                }
             default:
                 throw new IllegalStateException(type.toString());
         }

@@ -11,5 +11,7 @@ public enum ParameterType {
     /** {@code true} or {@code false}. */
     BOOLEAN,
     /** One of a fixed list of words. */
-    CHOICE
+    CHOICE,
+    /** A planar pose or mounting {@code X_MM,Y_MM,HEADING_DEG}: three finite numbers, comma-separated. */
+    POSE
 }

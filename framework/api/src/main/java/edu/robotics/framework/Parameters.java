@@ -26,6 +26,14 @@ public interface Parameters {
 
     boolean bool(String key);
 
+    /**
+     * A pose parameter ({@link ParameterDeclarations#pose}): {@code X_MM,Y_MM,HEADING_DEG} as mm, mm and
+     * rad; empty when it has no value and no default.
+     */
+    default Optional<edu.robotics.framework.data.Pose2D> pose(String key) {
+        return optionalString(key).map(edu.robotics.framework.data.Pose2D::parse);
+    }
+
     /** Whether the configuration file set this key explicitly (rather than leaving the default). */
     boolean isSet(String key);
 

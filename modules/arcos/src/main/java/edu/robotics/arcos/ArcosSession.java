@@ -53,6 +53,14 @@ public final class ArcosSession {
         default void sip(Sip sip, long nowNanos) {
         }
 
+        /**
+         * A SIP, with the size of its packet on the wire (header to checksum), so that a listener can
+         * take the wire time off its arrival. By default {@link #sip(Sip, long)}.
+         */
+        default void sip(Sip sip, int wireBytes, long nowNanos) {
+            sip(sip, nowNanos);
+        }
+
         /** A CONFIGpac arrived after the session opened. */
         default void config(ConfigPac config, long nowNanos) {
         }
@@ -256,7 +264,7 @@ public final class ArcosSession {
                 Sip sip = Sip.decode(buf, off, len);
                 lastSipNanos = now;
                 sips++;
-                events.sip(sip, now);
+                events.sip(sip, len, now);
             } else if (id == ConfigPac.PACKET_ID) {
                 ConfigPac config = ConfigPac.decode(buf, off, len);
                 if (phase == Phase.CONFIGURING) {

@@ -96,7 +96,7 @@ final class P3atConnection implements LinkProtocol {
         link.discardInput();
         sessionsOpenedBefore = driver.sessionsOpened();
         events.linkState("syncing");
-        driver.linkOpened(description, hasBaudRate, baudRate, nowNanos);
+        driver.linkOpened(description, hasBaudRate, baudRate, hasBaudRate ? baudRate : config.baud(), nowNanos);
         perform(nowNanos);
         nextTick = nowNanos + TICK.toNanos();
     }

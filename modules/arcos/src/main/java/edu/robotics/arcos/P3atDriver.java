@@ -62,6 +62,10 @@ public final class P3atDriver {
     private long finishedUnknownPackets;
     private long commandTimeouts;
     private long lastSipNanos = Long.MIN_VALUE;
+    private int wireBaud = DEFAULT_WIRE_BAUD;
+
+    /** The rate ARCOS starts at, and what SIP times assume when a link has none. */
+    static final int DEFAULT_WIRE_BAUD = 9600;
 
     public P3atDriver(DriverSettings settings, Listener listener) {
         this.settings = settings;
@@ -69,8 +73,19 @@ public final class P3atDriver {
         this.effectiveLimits = settings.limits();
     }
 
-    /** A link is open: start a session (the handshake) on it. */
+    /** A link is open: start a session (the handshake) on it; SIP times assume 9600 Bd on a link without a rate. */
     public void linkOpened(String name, boolean serial, int baud, long nowNanos) {
+        linkOpened(name, serial, baud, baud > 0 ? baud : DEFAULT_WIRE_BAUD, nowNanos);
+    }
+
+    /**
+     * A link is open: start a session (the handshake) on it.
+     *
+     * @param wireBaud the rate the robot's bytes travel at, for the SIP's measuring time: the serial rate,
+     *                 or on TCP the configured {@code p3at.baud} (a serial-to-TCP bridge, the emulator)
+     */
+    public void linkOpened(String name, boolean serial, int baud, int wireBaud, long nowNanos) {
+        this.wireBaud = wireBaud;
         if (shuttingDown) {
             actions.add(new LinkAction.Disconnect("shutting down", false, false));
             return;
@@ -223,11 +238,20 @@ public final class P3atDriver {
 
         @Override
         public void sip(Sip sip, long nowNanos) {
+            sip(sip, 0, nowNanos);
+        }
+
+        @Override
+        public void sip(Sip sip, int wireBytes, long nowNanos) {
             lastSipNanos = nowNanos;
+            // ARCOS samples the odometry when it composes the SIP, then sends it: the pose is as old as the
+            // packet's wire time (about 50 ms at 9600 Bd, 1.4 deg of a 0.5 rad/s turn), which the pose
+            // history must know to place a laser beam measured in between
+            long measuredNanos = nowNanos - wireNanos(wireBytes, wireBaud);
             RobotParameters p = session.parameters();
             Pose2D pose = odometry.update(sip);
             BaseState state = new BaseState(pose, p.velocityMmS(sip), p.turnRateRadS(sip), p.batteryVolts(sip),
-                    sip.leftStalled(), sip.rightStalled(), sip.motorsEnabled(), nowNanos);
+                    sip.leftStalled(), sip.rightStalled(), sip.motorsEnabled(), measuredNanos);
             SonarReadings readings = sonar.update(sip, p.rangeConvFactor(), nowNanos);
             int segMask = (1 << settings.bumperSegments()) - 1;
             BumperState bumpers = new BumperState(sip.frontBumpers() & segMask, sip.rearBumpers() & segMask,
@@ -349,6 +373,11 @@ public final class P3atDriver {
     }
 
     /** Clock time of the last SIP, or {@link Long#MIN_VALUE}. */
+    /** Time for {@code bytes} to cross a serial line at {@code baud} (10 bits a byte: 8N1). */
+    static long wireNanos(int bytes, int baud) {
+        return baud <= 0 ? 0 : bytes * 10L * 1_000_000_000L / baud;
+    }
+
     public long lastSipNanos() {
         return lastSipNanos;
     }

@@ -13,7 +13,8 @@ import edu.robotics.framework.Key;
  * @param leftStalled   left wheels stalled
  * @param rightStalled  right wheels stalled
  * @param motorsEnabled whether the motors are enabled
- * @param timeNanos     clock time of the status packet
+ * @param timeNanos     clock time the base measured this state (the P3AT: the SIP's arrival less its wire
+ *                      time), for placing other measurements against the odometry
  */
 public record BaseState(Pose2D pose, double velocityMmS, double turnRateRadS, double batteryVolts,
                         boolean leftStalled, boolean rightStalled, boolean motorsEnabled, long timeNanos) {

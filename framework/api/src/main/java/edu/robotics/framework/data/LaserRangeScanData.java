@@ -3,6 +3,7 @@ package edu.robotics.framework.data;
 import edu.robotics.framework.Key;
 import java.util.Arrays;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * One laser range scan, as every laser sensor posts it (LMS200, Hokuyo, replay): ranges in
@@ -14,6 +15,11 @@ import java.util.Objects;
  * is {@code acquisitionNanos + i * timeIncrementNanos}, plus {@code interlaceOffsetNanos} for odd
  * {@code i} when the device interlaces two rotations (LMS200 0.5 deg mode: odd indices come from the
  * next rotation, 13.32 ms later).
+ *
+ * <p>A driver that knows where its laser sits on the robot carries that with every scan: {@link #mount()}
+ * is the {@code base_link -> laser} transform (mm, rad; from the device parameter {@code lms200.mount}
+ * or {@code hokuyo.mount}), which the detector, the localiser and the recorder read. Scans from files
+ * that do not say (CARMEN logs, older recordings) have none.
  */
 public final class LaserRangeScanData {
 
@@ -30,6 +36,7 @@ public final class LaserRangeScanData {
     private final int maxRangeMm;
     private final long timeIncrementNanos;
     private final long interlaceOffsetNanos;
+    private final Pose2D mount;
 
     private LaserRangeScanData(Builder b) {
         this.frameId = Objects.requireNonNull(b.frameId, "frameId");
@@ -41,6 +48,7 @@ public final class LaserRangeScanData {
         this.maxRangeMm = b.maxRangeMm;
         this.timeIncrementNanos = b.timeIncrementNanos;
         this.interlaceOffsetNanos = b.interlaceOffsetNanos;
+        this.mount = b.mount;
         if (b.states == null) {
             this.states = new byte[rangesMm.length];
         } else {
@@ -65,6 +73,23 @@ public final class LaserRangeScanData {
 
     public static Builder builder() {
         return new Builder();
+    }
+
+    /** A builder holding everything this scan holds, to change a field or two (e.g. restamp it). */
+    public Builder toBuilder() {
+        Builder b = new Builder().frameId(frameId).scanCounter(scanCounter).acquisitionNanos(acquisitionNanos)
+                .startAngleRad(startAngleRad).angleStepRad(angleStepRad).rangesMm(rangesMm).states(states())
+                .maxRangeMm(maxRangeMm).timeIncrementNanos(timeIncrementNanos)
+                .interlaceOffsetNanos(interlaceOffsetNanos);
+        return b.mount(mount);
+    }
+
+    /**
+     * Where the laser sits on the robot: the {@code base_link -> laser} transform (x forward, y left,
+     * mm; heading counter-clockwise, rad), when the driver knows it.
+     */
+    public Optional<Pose2D> mount() {
+        return Optional.ofNullable(mount);
     }
 
     /** Name of the laser's coordinate frame, e.g. {@code "laser"}. */
@@ -156,7 +181,7 @@ public final class LaserRangeScanData {
                 && s.acquisitionNanos == acquisitionNanos && s.frameId.equals(frameId)
                 && s.startAngleRad == startAngleRad && s.angleStepRad == angleStepRad
                 && s.maxRangeMm == maxRangeMm && s.timeIncrementNanos == timeIncrementNanos
-                && s.interlaceOffsetNanos == interlaceOffsetNanos
+                && s.interlaceOffsetNanos == interlaceOffsetNanos && Objects.equals(s.mount, mount)
                 && Arrays.equals(s.rangesMm, rangesMm) && Arrays.equals(s.states, states);
     }
 
@@ -183,6 +208,7 @@ public final class LaserRangeScanData {
         private int maxRangeMm = 8183;
         private long timeIncrementNanos;
         private long interlaceOffsetNanos;
+        private Pose2D mount;
 
         public Builder frameId(String v) {
             frameId = v;
@@ -232,6 +258,12 @@ public final class LaserRangeScanData {
 
         public Builder interlaceOffsetNanos(long v) {
             interlaceOffsetNanos = v;
+            return this;
+        }
+
+        /** The {@code base_link -> laser} transform (mm, rad); null: not known. */
+        public Builder mount(Pose2D v) {
+            mount = v;
             return this;
         }
 

@@ -2,13 +2,15 @@ package edu.robotics.framework.motion;
 
 import edu.robotics.framework.Resource;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.pose.PoseHistory;
 import edu.robotics.framework.task.Task;
 import edu.robotics.framework.task.TaskContext;
 import java.util.Optional;
 import java.util.Set;
 
 /**
- * Drives to a world coordinate on odometry ({@link Pose2D#ROBOT_POSE}): turns in place while the
+ * Drives to a point in the robot's fixed frame: the odometry's ({@link Pose2D#ROBOT_POSE}, {@code world}),
+ * or the {@code map} frame when a localiser corrects it ({@link PoseHistory#current}): turns in place while the
  * target is far off the heading, otherwise drives with a speed that ramps down near the goal and a
  * proportional heading correction. Finished when within the arrival tolerance; stops the base when
  * it ends. Without a pose it holds still.
@@ -54,7 +56,7 @@ public final class DriveToPointTask implements Task {
     @Override
     public void step(TaskContext context) {
         DriveActuator drive = context.actuator(Resource.DRIVE, DriveActuator.class);
-        Optional<Pose2D> maybePose = context.space().latestValue(Pose2D.ROBOT_POSE);
+        Optional<Pose2D> maybePose = PoseHistory.current(context.space());
         if (maybePose.isEmpty()) {
             drive.stop();
             return;

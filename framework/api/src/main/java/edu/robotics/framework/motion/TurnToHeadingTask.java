@@ -2,13 +2,15 @@ package edu.robotics.framework.motion;
 
 import edu.robotics.framework.Resource;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.pose.PoseHistory;
 import edu.robotics.framework.task.Task;
 import edu.robotics.framework.task.TaskContext;
 import java.util.Optional;
 import java.util.Set;
 
 /**
- * Turns in place to a world heading using the odometric pose ({@link Pose2D#ROBOT_POSE}); finished
+ * Turns in place to a heading in the robot's fixed frame (the odometry's {@code world}, or {@code map} when a
+ * localiser corrects it: {@link PoseHistory#current}); finished
  * within a tolerance. A proportional controller with a minimum turn rate to overcome friction.
  */
 public final class TurnToHeadingTask implements Task {
@@ -47,7 +49,7 @@ public final class TurnToHeadingTask implements Task {
     @Override
     public void step(TaskContext context) {
         DriveActuator drive = context.actuator(Resource.DRIVE, DriveActuator.class);
-        Optional<Pose2D> pose = context.space().latestValue(Pose2D.ROBOT_POSE);
+        Optional<Pose2D> pose = PoseHistory.current(context.space());
         if (pose.isEmpty()) {
             drive.stop();
             return;

@@ -102,6 +102,11 @@ public final class DeclarationCollector implements ParameterDeclarations {
         return add(key, ParameterType.CHOICE, defaultValue, false, 0, 0, false, choices, description);
     }
 
+    @Override
+    public ParameterDeclarations pose(String key, String defaultValue, String description) {
+        return add(key, ParameterType.POSE, defaultValue, false, 0, 0, false, List.of(), description);
+    }
+
     /** The declarations, by full key, in declaration order. */
     public Map<String, ParameterSpec> specs() {
         return specs;

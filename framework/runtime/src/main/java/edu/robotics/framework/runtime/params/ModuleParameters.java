@@ -87,6 +87,12 @@ public final class ModuleParameters implements Parameters {
     }
 
     @Override
+    public Optional<edu.robotics.framework.data.Pose2D> pose(String key) {
+        String t = text(spec(key, ParameterType.POSE));
+        return t == null ? Optional.empty() : Optional.of(edu.robotics.framework.data.Pose2D.parse(t));
+    }
+
+    @Override
     public boolean isSet(String key) {
         ParameterSpec s = spec(key, ParameterType.values());
         return table.values().containsKey(s.key());
