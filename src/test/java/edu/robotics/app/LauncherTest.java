@@ -57,6 +57,16 @@ class LauncherTest {
     }
 
     @Test
+    void checkValidatesTheFormOfALaserMount() throws Exception {
+        Path conf = dir.resolve("mount.conf");
+        Files.writeString(conf, "ICollaborationSpace=edu.robotics.DCS\nISensor=edu.robotics.SickLMS200\n"
+                + "lms200.port=/dev/ttyUSB0\nlms200.mount=160;0;0\n");
+        Result r = run("--check", conf.toString());
+        assertThat(r.code()).isEqualTo(2);
+        assertThat(r.err()).contains(conf + ":4:").contains("lms200.mount").contains("X_MM,Y_MM,HEADING_DEG");
+    }
+
+    @Test
     void runningAnInvalidFileStartsNothingAndExitsTwo() throws Exception {
         Path conf = dir.resolve("bad.conf");
         Files.writeString(conf, "ISensor edu.robotics.DCS\n");

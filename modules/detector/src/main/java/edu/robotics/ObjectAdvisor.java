@@ -17,6 +17,7 @@ import edu.robotics.framework.data.MapLandmark;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.pose.PoseHistory;
 import edu.robotics.framework.motion.DriveToPointTask;
 import edu.robotics.framework.task.Plan;
 import edu.robotics.framework.task.PostTask;
@@ -41,7 +42,8 @@ import org.slf4j.Logger;
  * on the line from the robot ({@link DriveToPointTask}), then post a {@code MapLandmark} under
  * {@code landmarks/<id>} marking it visited.
  *
- * <p>Objects are tracked in the world frame and chased only once confirmed (detected in
+ * <p>Objects are tracked in the robot's fixed frame (the odometry's {@code world}, or the {@code map} when a
+ * localiser corrects the odometry, see {@link PoseHistory}) and chased only once confirmed (detected in
  * {@code confirm_hits} of the last {@code confirm_window} scans within {@code gate_m}), so one noisy
  * detection does not move the robot. While its approach task is proposed or running the adviser
  * proposes nothing new. An approach that is interrupted, times out or fails is retried after
@@ -62,6 +64,8 @@ public final class ObjectAdvisor implements IAdviser {
     private int maxAttempts;
     private long retryDelayNanos;
     private ApproachCorridor corridor;
+    /** The mount the deprecated laser_x_mm gives, overriding the scans'; null when it is not set. */
+    private Pose2D mountOverride;
 
     private long lastVectorsSequence = -1;
     private boolean reportedLaserFrame;
@@ -109,8 +113,9 @@ public final class ObjectAdvisor implements IAdviser {
         p.bool("check_corridor", true, "approach only when the latest laser scan shows the straight way to the"
                 + " approach point free (as wide as the robot); otherwise wait until the robot has moved");
         p.realAbove("robot_width_m", 0.505, 0, 10, "width of the robot for the corridor check, metres (P3AT: 0.505)");
-        p.real("laser_x_mm", 160, -10_000, 10_000, "laser position forward of the robot centre, mm (for the corridor"
-                + " check; as ObjectSensor.laser_x_mm)");
+        p.real("laser_x_mm", 160, -10_000, 10_000, "deprecated: set lms200.mount or hokuyo.mount, which the scans"
+                + " carry; if set, the corridor check takes the laser this far forward of the robot centre, mm,"
+                + " facing forward");
     }
 
     @Override
@@ -133,9 +138,10 @@ public final class ObjectAdvisor implements IAdviser {
         maxAttempts = (int) p.integer("max_attempts");
         retryDelayNanos = Math.round(p.real("retry_delay_s") * 1e9);
         corridor = p.bool("check_corridor")
-                ? new ApproachCorridor(p.real("robot_width_m") * 500 + CORRIDOR_MARGIN_MM, p.real("laser_x_mm"), 0)
+                ? new ApproachCorridor(p.real("robot_width_m") * 500 + CORRIDOR_MARGIN_MM)
                 : null;
         log = context.logger();
+        mountOverride = LaserMountAlias.read(p, "ObjectAdvisor", log, LaserMountAlias.X);
     }
 
     @Override
@@ -160,12 +166,12 @@ public final class ObjectAdvisor implements IAdviser {
             finish(current, state, now);
             current = null;
         }
-        Pose2D robot = context.space().latestValue(Pose2D.ROBOT_POSE).orElse(null);
+        Pose2D robot = PoseHistory.current(context.space()).orElse(null);
         if (robot == null) {
             return Plan.none();
         }
         List<MapLandmark> landmarks = landmarks(context.space());
-        LaserRangeScanData scan = freshScan(context.space(), now);
+        ScanView scan = freshScan(context.space(), now);
         TrackedObject target = null;
         double best = Double.POSITIVE_INFINITY;
         for (TrackedObject t : tracker.confirmed()) {
@@ -190,17 +196,36 @@ public final class ObjectAdvisor implements IAdviser {
         return Plan.of(priority, current.task(), timeout);
     }
 
-    /** The newest laser scan if it is recent enough to judge the way ahead, else null. */
-    private LaserRangeScanData freshScan(Space view, long now) {
+    /** A scan and the laser's pose in the fixed frame when it was taken. */
+    private record ScanView(LaserRangeScanData scan, Pose2D laser) {
+    }
+
+    /**
+     * The newest laser scan if it is recent enough to judge the way ahead, with the laser's full pose at
+     * the scan's time (the robot's pose then, composed with the mount), else null.
+     */
+    private ScanView freshScan(Space view, long now) {
         if (corridor == null) {
             return null;
         }
-        return view.latest(LaserRangeScanData.KEY).filter(p -> now - p.timeNanos() <= SCAN_MAX_AGE_NANOS)
-                .map(Post::value).orElse(null);
+        LaserRangeScanData scan = view.latest(LaserRangeScanData.KEY)
+                .filter(p -> now - p.timeNanos() <= SCAN_MAX_AGE_NANOS).map(Post::value).orElse(null);
+        if (scan == null) {
+            return null;
+        }
+        Pose2D robot = PoseHistory.of(view).at(ObjectSensor.referenceTime(scan), SCAN_MAX_AGE_NANOS);
+        if (robot == null) {
+            return null;
+        }
+        Pose2D mount = mountOverride != null ? mountOverride : scan.mount().orElse(DEFAULT_MOUNT);
+        return new ScanView(scan, robot.compose(mount));
     }
 
+    /** A laser's place when neither the scan nor the deprecated parameter says: a P3AT's, 160 mm ahead. */
+    private static final Pose2D DEFAULT_MOUNT = new Pose2D(160, 0, 0);
+
     /** Whether the straight way to this object's approach point is blocked in the latest scan (logged on change). */
-    private boolean blocked(TrackedObject t, Attempts a, Pose2D robot, LaserRangeScanData scan) {
+    private boolean blocked(TrackedObject t, Attempts a, Pose2D robot, ScanView scan) {
         if (scan == null) {
             return false;
         }
@@ -209,7 +234,8 @@ public final class ObjectAdvisor implements IAdviser {
         if (point == null) {
             return false;
         }
-        double obstacle = corridor.firstObstacleMm(scan, robot, point.xMm(), point.yMm());
+        double obstacle = corridor.firstObstacleMm(scan.scan(), scan.laser(), robot.xMm(), robot.yMm(), point.xMm(),
+                point.yMm());
         boolean isBlocked = !Double.isNaN(obstacle);
         if (isBlocked && !a.blocked) {
             log.info(String.format(Locale.ROOT, "the way to object %d at (%.2f, %.2f) m is blocked %.2f m ahead;"

@@ -3,7 +3,7 @@ package edu.robotics;
 import edu.robotics.detect.BreakpointRule;
 import edu.robotics.detect.CylinderDetector;
 import edu.robotics.detect.DetectorSettings;
-import edu.robotics.detect.PoseAtTime;
+import edu.robotics.detect.MotionCompensation;
 import edu.robotics.detect.RangeAccuracy;
 import edu.robotics.detect.ScanFeatures;
 import edu.robotics.detect.ScanWorkspace;
@@ -19,6 +19,7 @@ import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
+import edu.robotics.framework.pose.PoseHistory;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
@@ -31,9 +32,13 @@ import org.slf4j.Logger;
  * posts
  * <ul>
  *   <li>{@link MapVectors} under {@code objects/vectors}: every cylinder's fitted centre and radius,
- *       in the world frame when the robot pose at the scan's time is known ({@code robot/pose}
- *       interpolated to the time the object's beams were measured, composed with the laser mounting
- *       offset), else in the laser frame; posted for every scan, empty when nothing was found;</li>
+ *       in the robot's fixed frame when its pose at the scan's time is known, else in the laser frame;
+ *       posted for every scan, empty when nothing was found. The fixed frame is the odometry's
+ *       {@code world}, or the {@code map} when a localiser corrects the odometry ({@link PoseHistory}).
+ *       Each beam is first moved to where the laser was at the scan's reference time (its middle beam),
+ *       from the odometry interpolated at the beam's own measuring time ({@link MotionCompensation}),
+ *       so a scan taken while turning is one rigid picture; the laser's place on the robot is the
+ *       mount the scan carries ({@code lms200.mount}, {@code hokuyo.mount});</li>
  *   <li>{@link ScanFeatures} under {@code objects/features}: breakpoints, segments and the
  *       second-derivative image, for plots and debugging ({@code ObjectSensor.post_features}).</li>
  * </ul>
@@ -42,16 +47,21 @@ import org.slf4j.Logger;
  * Details and parameters: docs/object-detector.md.
  */
 public final class ObjectSensor implements ISensor {
+    /** A laser's place when neither the scan nor a (deprecated) parameter says: a P3AT's, 160 mm ahead. */
+    private static final Pose2D DEFAULT_MOUNT = new Pose2D(160, 0, 0);
 
     private Key<LaserRangeScanData> scanKey;
     private CylinderDetector detector;
     private final ScanWorkspace workspace = new ScanWorkspace();
+    private final MotionCompensation motion = new MotionCompensation();
+    private final double[] beamPose = new double[3];
+    private final double[] referencePose = new double[3];
     private Space space;
     private Logger log;
     private boolean postFeatures;
-    private double laserXMm;
-    private double laserYMm;
-    private double laserHeadingRad;
+    private boolean compensateMotion;
+    /** The mount given by the deprecated laser_* keys, which overrides the scans'; null when none is set. */
+    private Pose2D mountOverride;
     private long poseMaxGapNanos;
     private long lastSequence = -1;
     private double refusedStepRad = Double.NaN;
@@ -91,12 +101,16 @@ public final class ObjectSensor implements ISensor {
                 + " field of view (flagged partly_hidden, with the fraction seen); false: drop them");
         p.real("min_visible_fraction", 0.5, 0, 1, "smallest fraction of a partly hidden cylinder's silhouette that"
                 + " must be seen for it to be reported");
-        p.real("laser_x_mm", 160, -10_000, 10_000, "laser position on the robot, forward of the centre, mm"
-                + " (P3AT: 160)");
-        p.real("laser_y_mm", 0, -10_000, 10_000, "laser position on the robot, left of the centre, mm");
-        p.real("laser_heading_deg", 0, -180, 180, "laser heading on the robot, counter-clockwise, degrees");
-        p.integer("pose_max_gap_ms", 250, 0, 60_000, "how far outside the robot/pose history a scan may lie and still"
+        p.real("laser_x_mm", DEFAULT_MOUNT.xMm(), -10_000, 10_000, "deprecated: set lms200.mount or hokuyo.mount,"
+                + " which the scans carry; if set, overrides the scans' mount here: laser forward of the centre, mm");
+        p.real("laser_y_mm", 0, -10_000, 10_000, "deprecated (see laser_x_mm): laser left of the centre, mm");
+        p.real("laser_heading_deg", 0, -180, 180, "deprecated (see laser_x_mm): laser heading, degrees"
+                + " counter-clockwise");
+        p.integer("pose_max_gap_ms", 250, 0, 60_000, "how far outside the robot pose history a scan may lie and still"
                 + " be placed in the world, ms");
+        p.bool("motion_compensation", true, "move every beam to where the laser was at the scan's middle beam, from"
+                + " the odometry at each beam's measuring time, before segmenting (false: the points as measured,"
+                + " each object placed with the pose at its own middle beam)");
         p.bool("post_features", true, "post breakpoints, segments and second derivative of every scan under"
                 + " objects/features");
     }
@@ -128,9 +142,8 @@ public final class ObjectSensor implements ISensor {
         space = context.space();
         log = context.logger();
         postFeatures = p.bool("post_features");
-        laserXMm = p.real("laser_x_mm");
-        laserYMm = p.real("laser_y_mm");
-        laserHeadingRad = Math.toRadians(p.real("laser_heading_deg"));
+        compensateMotion = p.bool("motion_compensation");
+        mountOverride = LaserMountAlias.read(p, "ObjectSensor", log);
         poseMaxGapNanos = p.integer("pose_max_gap_ms") * 1_000_000L;
         log.info("detecting cylinders in {} with {}", scanKey.name(), detector.settings());
     }
@@ -148,8 +161,13 @@ public final class ObjectSensor implements ISensor {
         }
         lastSequence = latest.get().sequence();
         LaserRangeScanData scan = latest.get().value();
+        PoseHistory poses = PoseHistory.of(space);
+        Pose2D mount = mountOverride != null ? mountOverride : scan.mount().orElse(DEFAULT_MOUNT);
+        long reference = referenceTime(scan);
+        boolean placed = poses.odometryAt(reference, poseMaxGapNanos, referencePose);
+        boolean compensated = placed && compensateMotion && prepareMotion(scan, poses, mount);
         try {
-            detector.detect(scan, workspace);
+            detector.detect(scan, workspace, compensated ? motion : null);
         } catch (IllegalArgumentException e) {
             if (scan.angleStepRad() != refusedStepRad) {
                 refusedStepRad = scan.angleStepRad();
@@ -164,46 +182,94 @@ public final class ObjectSensor implements ISensor {
         if (postFeatures) {
             space.post(ScanFeatures.KEY, ScanFeatures.of(workspace));
         }
-        space.post(MapVectors.KEY, vectors(scan));
+        space.post(MapVectors.KEY, vectors(scan, poses, mount, placed, compensated));
     }
 
-    private MapVectors vectors(LaserRangeScanData scan) {
-        int count = workspace.objectCount();
-        if (count == 0) {
-            return new MapVectors(List.of(), scan.scanCounter(), scan.acquisitionNanos(), null);
-        }
-        List<Post<Pose2D>> poses = space.history(Pose2D.ROBOT_POSE);
+    /**
+     * The laser's pose at every beam's measuring time relative to its pose at the reference time, from
+     * the odometry ({@code poses}) and the mount. False when the scan does not move: all beams share one
+     * time, or the odometry did not change across them (nothing to do).
+     */
+    private boolean prepareMotion(LaserRangeScanData scan, PoseHistory poses, Pose2D mount) {
         int n = scan.count();
-        Pose2D scanPose = PoseAtTime.at(poses, readingTime(scan, (n - 1) / 2.0), poseMaxGapNanos);
-        reportPoseAvailability(scanPose != null);
+        if (n == 0 || scan.timeIncrementNanos() == 0 && scan.interlaceOffsetNanos() == 0) {
+            return false;
+        }
+        // the reference laser pose in the odometry frame, and its inverse
+        Pose2D reference = new Pose2D(referencePose[0], referencePose[1], referencePose[2]).compose(mount);
+        double rc = Math.cos(reference.headingRad());
+        double rs = Math.sin(reference.headingRad());
+        double mc = Math.cos(mount.headingRad());
+        double ms = Math.sin(mount.headingRad());
+        motion.begin(n);
+        boolean moved = false;
+        for (int i = 0; i < n; i++) {
+            if (!poses.odometryAt(scan.readingTimeNanos(i), poseMaxGapNanos, beamPose)) {
+                beamPose[0] = referencePose[0];
+                beamPose[1] = referencePose[1];
+                beamPose[2] = referencePose[2];
+            }
+            double c = Math.cos(beamPose[2]);
+            double s = Math.sin(beamPose[2]);
+            // the laser at the beam's time, odometry frame (mm)
+            double lx = beamPose[0] + c * mount.xMm() - s * mount.yMm();
+            double ly = beamPose[1] + s * mount.xMm() + c * mount.yMm();
+            double lc = c * mc - s * ms;
+            double ls = s * mc + c * ms;
+            // relative to the reference laser pose
+            double wx = lx - reference.xMm();
+            double wy = ly - reference.yMm();
+            double dx = (rc * wx + rs * wy) / 1000;
+            double dy = (-rs * wx + rc * wy) / 1000;
+            double dh = Math.atan2(rc * ls - rs * lc, rc * lc + rs * ls);
+            if (dx != 0 || dy != 0 || dh != 0) {
+                moved = true;
+            }
+            motion.set(i, dx, dy, dh);
+        }
+        return moved;
+    }
+
+    private MapVectors vectors(LaserRangeScanData scan, PoseHistory poses, Pose2D mount, boolean placed,
+                               boolean compensated) {
+        int count = workspace.objectCount();
+        Pose2D scanPose = placed ? poses.correction().compose(
+                new Pose2D(referencePose[0], referencePose[1], referencePose[2])) : null;
+        reportPoseAvailability(count == 0 || placed);
+        if (count == 0) {
+            return new MapVectors(List.of(), scan.scanCounter(), scan.acquisitionNanos(), scanPose);
+        }
         List<MapVector> vectors = new ArrayList<>(count);
         for (int k = 0; k < count; k++) {
             double sx = workspace.objectXM(k);
             double sy = workspace.objectYM(k);
             int first = workspace.objectFirstIndex(k);
             int last = workspace.objectLastIndex(k);
-            Pose2D pose = scanPose == null ? null
-                    : PoseAtTime.at(poses, readingTime(scan, (first + last) / 2.0), poseMaxGapNanos);
+            // compensated: every point is in the laser frame at the reference time; else each object is placed
+            // with the pose at the time of its own middle beam
+            Pose2D pose = !placed ? null : compensated ? scanPose
+                    : poses.at(readingTime(scan, (first + last) / 2.0), poseMaxGapNanos);
             String frame = scan.frameId();
             double x = sx;
             double y = sy;
             if (pose != null) {
-                frame = "world";
-                double c = Math.cos(pose.headingRad());
-                double s = Math.sin(pose.headingRad());
-                double lx = pose.xMm() + c * laserXMm - s * laserYMm;
-                double ly = pose.yMm() + s * laserXMm + c * laserYMm;
-                double h = pose.headingRad() + laserHeadingRad;
-                double ch = Math.cos(h);
-                double sh = Math.sin(h);
-                x = (lx + 1000 * (ch * sx - sh * sy)) / 1000;
-                y = (ly + 1000 * (sh * sx + ch * sy)) / 1000;
+                frame = poses.frameId();
+                Pose2D laser = pose.compose(mount);
+                double c = Math.cos(laser.headingRad());
+                double s = Math.sin(laser.headingRad());
+                x = laser.xMm() / 1000 + c * sx - s * sy;
+                y = laser.yMm() / 1000 + s * sx + c * sy;
             }
             vectors.add(new MapVector(frame, x, y, workspace.objectRadiusM(k), sx, sy, workspace.objectResidualM(k),
                     workspace.objectPoints(k), first, last, scan.scanCounter(), scan.acquisitionNanos(),
                     workspace.objectPartlyHidden(k), workspace.objectVisibleFraction(k)));
         }
         return new MapVectors(vectors, scan.scanCounter(), scan.acquisitionNanos(), scanPose);
+    }
+
+    /** The scan's reference time: when its middle beam was measured (interlaced halves straddle it). */
+    public static long referenceTime(LaserRangeScanData scan) {
+        return readingTime(scan, (scan.count() - 1) / 2.0);
     }
 
     /**
@@ -218,11 +284,11 @@ public final class ObjectSensor implements ISensor {
     private void reportPoseAvailability(boolean available) {
         if (!available && !reportedNoPose) {
             reportedNoPose = true;
-            log.warn("no {} within {} ms of the scan time: posting laser-frame object vectors",
-                    Pose2D.ROBOT_POSE.name(), poseMaxGapNanos / 1_000_000);
+            log.warn("no robot pose within {} ms of the scan time: posting laser-frame object vectors",
+                    poseMaxGapNanos / 1_000_000);
         } else if (available && reportedNoPose) {
             reportedNoPose = false;
-            log.info("{} available again: posting world-frame object vectors", Pose2D.ROBOT_POSE.name());
+            log.info("robot pose available again: posting world-frame object vectors");
         }
     }
 

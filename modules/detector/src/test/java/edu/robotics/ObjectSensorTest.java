@@ -11,6 +11,7 @@ import edu.robotics.detect.synthetic.Shape;
 import edu.robotics.framework.Key;
 import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.MapVector;
+import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.testkit.TestSystem;
@@ -260,5 +261,139 @@ class ObjectSensorTest {
     void contradictoryRadiusBoundsAreRefusedAtStartUp() {
         assertThatThrownBy(() -> start("ObjectSensor.min_radius_m", "0.4", "ObjectSensor.max_radius_m", "0.2"))
                 .hasMessageContaining("radius");
+    }
+
+    @Test
+    void theMountTheScanCarriesPlacesTheCylinder() throws Exception {
+        start();
+        sys.post(Pose2D.ROBOT_POSE, new Pose2D(0, 0, 0));
+
+        // a laser 100 mm to the left of the centre, looking left
+        LaserRangeScanData s = scan(1, new Shape.Circle(2, 0, 0.15)).toBuilder()
+                .mount(new Pose2D(0, 100, Math.PI / 2)).build();
+        sys.post(LaserRangeScanData.KEY, s);
+
+        MapVector o = vectors().vectors().get(0);
+        assertThat(o.xM()).isCloseTo(0, within(1e-3));
+        assertThat(o.yM()).isCloseTo(2.1, within(1e-3));
+    }
+
+    @Test
+    void aDeprecatedMountKeyOverridesTheScansMount() throws Exception {
+        start("ObjectSensor.laser_x_mm", "500");
+        sys.post(Pose2D.ROBOT_POSE, new Pose2D(0, 0, 0));
+
+        sys.post(LaserRangeScanData.KEY, scan(1, new Shape.Circle(2, 0, 0.15)).toBuilder()
+                .mount(new Pose2D(160, 0, 0)).build());
+
+        assertThat(vectors().vectors().get(0).xM()).isCloseTo(2.5, within(1e-3));
+    }
+
+    @Test
+    void withALocaliserTheCylinderIsPlacedInTheMap() throws Exception {
+        start();
+        Pose2D odometry = new Pose2D(1000, 0, 0);
+        Pose2D correction = new Pose2D(0, 500, Math.PI / 2);
+        sys.post(Pose2D.ROBOT_POSE, odometry);
+        sys.post(LocalisedPose.KEY, new LocalisedPose(sys.clock().nanos(), 0, correction.compose(odometry), odometry,
+                correction, LocalisedPose.Covariance.ZERO, LocalisedPose.Quality.MATCHED, 1, 100));
+
+        sys.post(LaserRangeScanData.KEY, scan(1, new Shape.Circle(2, 0, 0.15)));
+
+        MapVectors v = vectors();
+        MapVector o = v.vectors().get(0);
+        // odometry: the cylinder at (3.16, 0); the map turns that a quarter and shifts it 0.5 m north
+        assertThat(o.frameId()).isEqualTo("map");
+        assertThat(o.isWorld()).isTrue();
+        assertThat(o.xM()).isCloseTo(0, within(1e-3));
+        assertThat(o.yM()).isCloseTo(3.66, within(1e-3));
+        assertThat(v.robotPose().yMm()).isCloseTo(1500, within(1e-6));
+    }
+
+    @Test
+    void scansTakenWhileTurningAtHalfARadianASecondArePlacedWithinTwoCentimetres() throws Exception {
+        start();
+        List<Double> errors = turningErrors(0.5);
+
+        assertThat(errors).hasSizeGreaterThan(40);
+        assertThat(median(errors)).isLessThan(0.02);
+    }
+
+    @Test
+    void withoutMotionCompensationTheSameTurnScattersTheDetections() throws Exception {
+        start();
+        double compensated = median(turningErrors(0.5));
+        sys.close();
+        start("ObjectSensor.motion_compensation", "false");
+        List<Double> raw = turningErrors(0.5);
+
+        // the interlaced halves are 13.32 ms apart: 0.38 deg of the turn, 2 cm at 3 m (measured: 7.8 mm
+        // median against 3.8 mm, the scans and noise being the same)
+        assertThat(median(raw)).isGreaterThan(1.5 * compensated);
+    }
+
+    /**
+     * The robot turns in place at {@code rate} rad/s among five cylinders 2.5-4 m away; the base reports
+     * its pose every 100 ms (stamped when measured, posted 50 ms later, like a SIP at 9600 Bd), the laser a
+     * scan every 213 ms (posted 200 ms after its first beam). The distance of every detection from the
+     * nearest true axis, m.
+     */
+    private List<Double> turningErrors(double rate) {
+        java.util.function.LongFunction<Pose2D> truth = t -> new Pose2D(0, 0, rate * t / 1e9);
+        List<edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder> cylinders = List.of(
+                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(3, 0, 0.15),
+                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(0, 2.5, 0.12),
+                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(-3.5, 1, 0.2),
+                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(-1, -3.2, 0.15),
+                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(2.5, -2.5, 0.1));
+        edu.robotics.detect.synthetic.MovingLaserSimulator laser = new edu.robotics.detect.synthetic
+                .MovingLaserSimulator(cylinders, List.of(), new Pose2D(160, 0, 0), 0.005);
+        Random noise = new Random(7);
+        long start = sys.clock().nanos();
+        List<long[]> events = new java.util.ArrayList<>(); // {due, kind, time}: kind 0 pose, 1 scan
+        for (long t = 0; t < 8_000_000_000L; t += 100_000_000L) {
+            events.add(new long[] {t + 50_000_000L, 0, t});
+        }
+        for (long t = 300_000_000L; t < 7_500_000_000L; t += 213_120_000L) {
+            events.add(new long[] {t + 200_000_000L, 1, t});
+        }
+        events.sort(java.util.Comparator.comparingLong(e -> e[0]));
+        List<Double> errors = new java.util.ArrayList<>();
+        long counter = 0;
+        for (long[] e : events) {
+            long due = start + e[0];
+            if (due > sys.clock().nanos()) {
+                sys.advance(Duration.ofNanos(due - sys.clock().nanos()));
+            }
+            long when = start + e[2];
+            if (e[1] == 0) {
+                Pose2D p = truth.apply(e[2]);
+                sys.post(Pose2D.ROBOT_POSE, p);
+                sys.post(edu.robotics.framework.data.BaseState.KEY,
+                        new edu.robotics.framework.data.BaseState(p, 0, rate, 13, false, false, true, when));
+            } else {
+                long acquisition = when;
+                LaserRangeScanData s = laser.scan(t -> truth.apply(t - start), acquisition, counter++, noise);
+                sys.post(LaserRangeScanData.KEY, s);
+                MapVectors v = vectors();
+                if (v.scanCounter() != s.scanCounter()) {
+                    continue;
+                }
+                for (MapVector o : v.vectors()) {
+                    double best = Double.POSITIVE_INFINITY;
+                    for (var c : cylinders) {
+                        best = Math.min(best, Math.hypot(o.xM() - c.x(), o.yM() - c.y()));
+                    }
+                    errors.add(best);
+                }
+            }
+        }
+        return errors;
+    }
+
+    private static double median(List<Double> values) {
+        List<Double> sorted = new java.util.ArrayList<>(values);
+        java.util.Collections.sort(sorted);
+        return sorted.get(sorted.size() / 2);
     }
 }

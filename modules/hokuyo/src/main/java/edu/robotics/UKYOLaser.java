@@ -52,6 +52,7 @@ public final class UKYOLaser extends DriverSensor {
     static final String CLUSTER = "hokuyo.cluster";
     static final String SKIP = "hokuyo.skip";
     static final String FRAME_ID = "hokuyo.frame_id";
+    static final String MOUNT = "hokuyo.mount";
     static final String UPSIDE_DOWN = "hokuyo.upside_down";
     static final String SCAN_KEY = "hokuyo.scan_key";
     static final String LATENCY = "hokuyo.latency_ms";
@@ -99,6 +100,9 @@ public final class UKYOLaser extends DriverSensor {
         p.integer(CLUSTER, 1, 1, 99, "adjacent steps merged into one reading (the sensor keeps the nearest), steps");
         p.integer(SKIP, 0, 0, 9, "scans skipped between two delivered scans (SCIP scan interval), scans");
         p.string(FRAME_ID, "laser", "name of the coordinate frame the scans are in (x forward, y left)");
+        p.pose(MOUNT, "160,0,0", "where the URG sits on the robot, X_MM,Y_MM,HEADING_DEG: forward and left of the robot's"
+                + " centre, mm, and its heading, degrees counter-clockwise; posted with every scan as the"
+                + " base_link->laser transform");
         p.bool(UPSIDE_DOWN, false, "scanner mounted upside down: mirrors the scan so angles stay counter-clockwise"
                 + " seen from above");
         p.string(SCAN_KEY, LaserRangeScanData.KEY.name(), "collaboration-space key the scans are posted under");
@@ -137,7 +141,7 @@ public final class UKYOLaser extends DriverSensor {
                 .withLatency(Duration.ofNanos(Math.round(p.real(LATENCY) * 1e6)))
                 .withMaxBadScans((int) p.integer(MAX_BAD_SCANS))
                 .withReconnect(Duration.ofSeconds(1), seconds(p.real(RECONNECT_MAX)));
-        converter = new ScanConverter(p.string(FRAME_ID), p.bool(UPSIDE_DOWN));
+        converter = new ScanConverter(p.string(FRAME_ID), p.bool(UPSIDE_DOWN), p.pose(MOUNT).orElseThrow());
         handover = SensorHandover.newestWins(ctx, scanKey);
         DriverLoop loop = DriverLoop.builder(DEVICE, ctx.clock(), ctx.logger()).link(port, opener())
                 .closeLimit(CLOSE_LIMIT).health(seconds(p.real(HEALTH_PERIOD)),

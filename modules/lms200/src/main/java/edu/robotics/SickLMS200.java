@@ -54,6 +54,7 @@ public final class SickLMS200 extends DriverSensor {
     static final String STATUS_INTERVAL = "lms200.status_interval_s";
     static final String HEALTH_PERIOD = "lms200.health_period_s";
     static final String POST_RAW = "lms200.post_raw";
+    static final String MOUNT = "lms200.mount";
     /** Where the bytes read from the scanner are posted (for the flight recorder and raw replay). */
     static final edu.robotics.framework.Key<DeviceBytes> RAW = DeviceBytes.key(DEVICE);
 
@@ -102,6 +103,9 @@ public final class SickLMS200 extends DriverSensor {
         p.real(STATUS_INTERVAL, 0, 0, 3600, "seconds between status polls while streaming (each costs one scan below"
                 + " 500 kBd); 0 = never");
         p.real(HEALTH_PERIOD, 1, 0.1, 60, "seconds between health posts while nothing changes");
+        p.pose(MOUNT, "160,0,0", "where the scanner sits on the robot, X_MM,Y_MM,HEADING_DEG: forward and left of the"
+                + " robot's centre, mm, and its heading, degrees counter-clockwise (a P3AT's LMS200: 160,0,0); posted"
+                + " with every scan as the base_link->laser transform");
         p.bool(POST_RAW, true, "post the bytes read from the scanner under lms200/raw, so a flight recording can be"
                 + " replayed through the telegram parser");
     }
@@ -131,7 +135,7 @@ public final class SickLMS200 extends DriverSensor {
                 .withMeasuringMode(mode)
                 .withPassword(password)
                 .withStatusInterval(seconds(p.real(STATUS_INTERVAL)));
-        converter = new ScanConverter(p.string(FRAME_ID), p.bool(UPSIDE_DOWN));
+        converter = new ScanConverter(p.string(FRAME_ID), p.bool(UPSIDE_DOWN), p.pose(MOUNT).orElseThrow());
         handover = SensorHandover.newestWins(ctx, LaserRangeScanData.KEY);
         DriverLoop loop = DriverLoop.builder(DEVICE, ctx.clock(), ctx.logger()).link(port, opener())
                 .closeLimit(CLOSE_LIMIT).pacedWrites(PACED_FROM_BAUD, FAST_BAUD_BYTE_PAUSE)

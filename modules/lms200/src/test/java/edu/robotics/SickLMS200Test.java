@@ -44,6 +44,15 @@ class SickLMS200Test {
     }
 
     @Test
+    void theMountIsAPoseParameterWithTheP3atsPlaceAsDefault() {
+        ParameterSpec mount = declared().get("lms200.mount");
+        assertThat(mount.type()).isEqualTo(edu.robotics.framework.ParameterType.POSE);
+        assertThat(mount.defaultValue()).isEqualTo("160,0,0");
+        assertThat(mount.validate("160,0")).contains("X_MM,Y_MM,HEADING_DEG");
+        assertThat(mount.validate("100, 20, -90")).isNull();
+    }
+
+    @Test
     void isAPassiveSensorDrivenByItsSignal() {
         assertThat(new SickLMS200().schedule().kind()).isEqualTo(SensorSchedule.Kind.SIGNAL);
     }
@@ -89,7 +98,8 @@ class SickLMS200Test {
             try (TestSystem sys = TestSystem.builder().sensor(new SickLMS200())
                     .parameter("lms200.port", device.endpoint())
                     .parameter("lms200.frame_id", "front_laser")
-                    .parameter("lms200.upside_down", "true").build()) {
+                    .parameter("lms200.upside_down", "true")
+                    .parameter("lms200.mount", "120, -30, 180").build()) {
                 sys.awaitUntil(() -> sys.latest(LaserRangeScanData.KEY).isPresent()
                         && sys.latest(DeviceHealth.key("lms200")).map(DeviceHealth::connected).orElse(false),
                         Duration.ofSeconds(10), "a scan is posted and the device is connected");
@@ -99,6 +109,11 @@ class SickLMS200Test {
                 assertThat(s.rangeMm(0)).isEqualTo(1000);
                 assertThat(Math.toDegrees(s.startAngleRad())).isCloseTo(-90, within(1e-9));
                 assertThat(s.timeIncrementNanos()).isNegative(); // mirrored: time runs against the index
+                assertThat(s.mount()).hasValueSatisfying(m -> {
+                    assertThat(m.xMm()).isEqualTo(120);
+                    assertThat(m.yMm()).isEqualTo(-30);
+                    assertThat(Math.abs(m.headingRad())).isCloseTo(Math.PI, within(1e-12));
+                });
                 DeviceHealth h = sys.latest(DeviceHealth.key("lms200")).orElseThrow();
                 assertThat(h.device()).isEqualTo("lms200");
                 assertThat(h.state()).startsWith("streaming");

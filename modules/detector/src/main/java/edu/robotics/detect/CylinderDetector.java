@@ -105,15 +105,40 @@ public final class CylinderDetector {
     }
 
     /**
+     * Loads a scan and runs the detector with every beam's point first moved into the laser frame at one
+     * reference time ({@link MotionCompensation}); the reported centres are in that frame.
+     *
+     * @param motion the per-beam laser poses, or null: the points as measured
+     * @return the number of cylinders found
+     */
+    public int detect(LaserRangeScanData scan, ScanWorkspace ws, MotionCompensation motion) {
+        ws.load(scan);
+        return detect(ws, motion);
+    }
+
+    /**
      * Runs the detector on the scan already loaded into {@code ws}, overwriting its results.
      *
      * @return the number of cylinders found
      * @throws IllegalArgumentException if lambda is not larger than the scan's angular step
      */
     public int detect(ScanWorkspace ws) {
+        return detect(ws, null);
+    }
+
+    /**
+     * Runs the detector on the scan already loaded into {@code ws}, with the per-beam motion
+     * compensation applied right after the points stage (null: none).
+     *
+     * @return the number of cylinders found
+     */
+    public int detect(ScanWorkspace ws, MotionCompensation motion) {
         configure(ws);
         project(ws);
-        // (a per-beam pose correction of ws.x, ws.y goes here)
+        // the per-beam pose correction of ws.x, ws.y (motion compensation)
+        if (motion != null) {
+            motion.apply(ws);
+        }
         markJumps(ws);
         repairSingleBeams(ws);
         segment(ws);

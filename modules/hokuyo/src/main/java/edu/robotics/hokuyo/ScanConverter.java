@@ -1,6 +1,7 @@
 package edu.robotics.hokuyo;
 
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.RangeState;
 
 /**
@@ -13,10 +14,20 @@ import edu.robotics.framework.data.RangeState;
 public final class ScanConverter {
     private final String frameId;
     private final boolean upsideDown;
+    private final Pose2D mount;
 
     public ScanConverter(String frameId, boolean upsideDown) {
+        this(frameId, upsideDown, null);
+    }
+
+    /**
+     * @param mount where the laser sits on the robot ({@code base_link -> laser}, mm and rad), carried by every
+     *              scan; null: not known
+     */
+    public ScanConverter(String frameId, boolean upsideDown, Pose2D mount) {
         this.frameId = frameId;
         this.upsideDown = upsideDown;
+        this.mount = mount;
     }
 
     /** The scan as posted, numbered {@code scanCounter}. */
@@ -47,6 +58,7 @@ public final class ScanConverter {
             increment = -increment;
         }
         return LaserRangeScanData.builder()
+                .mount(mount)
                 .frameId(frameId)
                 .scanCounter(scanCounter)
                 .acquisitionNanos(acquisition)

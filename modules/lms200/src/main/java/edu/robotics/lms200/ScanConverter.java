@@ -1,6 +1,7 @@
 package edu.robotics.lms200;
 
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.RangeState;
 
 /**
@@ -31,6 +32,7 @@ public final class ScanConverter {
 
     private final String frameId;
     private final boolean upsideDown;
+    private final Pose2D mount;
 
     /**
      * @param frameId    the laser's coordinate frame name
@@ -38,8 +40,19 @@ public final class ScanConverter {
      *                   seen from above
      */
     public ScanConverter(String frameId, boolean upsideDown) {
+        this(frameId, upsideDown, null);
+    }
+
+    /**
+     * @param frameId    the laser's coordinate frame name
+     * @param upsideDown the scanner is mounted upside down (see above)
+     * @param mount      where the laser sits on the robot ({@code base_link -> laser}, mm and rad), carried by
+     *                   every scan; null: not known
+     */
+    public ScanConverter(String frameId, boolean upsideDown, Pose2D mount) {
         this.frameId = frameId;
         this.upsideDown = upsideDown;
+        this.mount = mount;
     }
 
     /**
@@ -105,6 +118,7 @@ public final class ScanConverter {
             }
         }
         return LaserRangeScanData.builder()
+                .mount(mount)
                 .frameId(frameId)
                 .scanCounter(scanCounter)
                 .acquisitionNanos(acquisition)

@@ -2,7 +2,8 @@ package edu.robotics.framework.data;
 
 /**
  * One detected object (the paper's "world vector"): a cylinder's fitted centre and radius, in the
- * frame named by {@code frameId} ({@code "world"} when the robot pose at scan time was known, else
+ * frame named by {@code frameId} ({@code "world"} or, with a localiser, {@code "map"} when the robot pose at
+ * scan time was known, else
  * the laser frame), plus the same centre in the laser frame for debugging, and how much of it the
  * laser saw. Metres. Immutable.
  *
@@ -40,8 +41,11 @@ public record MapVector(String frameId, double xM, double yM, double radiusM, do
                 acquisitionNanos, false, 1.0);
     }
 
-    /** Whether the position is in world coordinates (pose known at scan time). */
+    /**
+     * Whether the position is in the robot's fixed frame (pose known at scan time): the odometry's
+     * {@code world}, or the localiser's {@code map}.
+     */
     public boolean isWorld() {
-        return "world".equals(frameId);
+        return "world".equals(frameId) || LocalisedPose.MAP_FRAME.equals(frameId);
     }
 }
