@@ -23,6 +23,7 @@
     <module>modules/hokuyo</module>
     <module>modules/detector</module>
     <module>modules/behaviours</module>
+    <module>modules/localiser</module>
     <module>modules/recording</module>
     <module>modules/replay</module>
     <module>modules/bench</module>
@@ -111,6 +112,11 @@
       <dependency>
         <groupId>edu.robotics</groupId>
         <artifactId>robot-behaviours</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>edu.robotics</groupId>
+        <artifactId>robot-localiser</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

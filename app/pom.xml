@@ -54,6 +54,10 @@
     </dependency>
     <dependency>
       <groupId>edu.robotics</groupId>
+      <artifactId>robot-localiser</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>edu.robotics</groupId>
       <artifactId>robot-mcap</artifactId>
     </dependency>
     <dependency>

@@ -213,7 +213,7 @@ public final class ObjectAdvisor implements IAdviser {
         if (scan == null) {
             return null;
         }
-        Pose2D robot = PoseHistory.of(view).at(ObjectSensor.referenceTime(scan), SCAN_MAX_AGE_NANOS);
+        Pose2D robot = PoseHistory.of(view).at(scan.middleTimeNanos(), SCAN_MAX_AGE_NANOS);
         if (robot == null) {
             return null;
         }

@@ -54,7 +54,9 @@ public final class ObjectSensor implements ISensor {
     private CylinderDetector detector;
     private final ScanWorkspace workspace = new ScanWorkspace();
     private final MotionCompensation motion = new MotionCompensation();
-    private final double[] beamPose = new double[3];
+    private double[] beamX = new double[0];
+    private double[] beamY = new double[0];
+    private double[] beamHeading = new double[0];
     private final double[] referencePose = new double[3];
     private Space space;
     private Logger log;
@@ -163,9 +165,9 @@ public final class ObjectSensor implements ISensor {
         LaserRangeScanData scan = latest.get().value();
         PoseHistory poses = PoseHistory.of(space);
         Pose2D mount = mountOverride != null ? mountOverride : scan.mount().orElse(DEFAULT_MOUNT);
-        long reference = referenceTime(scan);
+        long reference = scan.middleTimeNanos();
         boolean placed = poses.odometryAt(reference, poseMaxGapNanos, referencePose);
-        boolean compensated = placed && compensateMotion && prepareMotion(scan, poses, mount);
+        boolean compensated = placed && compensateMotion && prepareMotion(scan, poses, mount, reference);
         try {
             detector.detect(scan, workspace, compensated ? motion : null);
         } catch (IllegalArgumentException e) {
@@ -190,44 +192,24 @@ public final class ObjectSensor implements ISensor {
      * the odometry ({@code poses}) and the mount. False when the scan does not move: all beams share one
      * time, or the odometry did not change across them (nothing to do).
      */
-    private boolean prepareMotion(LaserRangeScanData scan, PoseHistory poses, Pose2D mount) {
+    private boolean prepareMotion(LaserRangeScanData scan, PoseHistory poses, Pose2D mount, long reference) {
         int n = scan.count();
         if (n == 0 || scan.timeIncrementNanos() == 0 && scan.interlaceOffsetNanos() == 0) {
             return false;
         }
-        // the reference laser pose in the odometry frame, and its inverse
-        Pose2D reference = new Pose2D(referencePose[0], referencePose[1], referencePose[2]).compose(mount);
-        double rc = Math.cos(reference.headingRad());
-        double rs = Math.sin(reference.headingRad());
-        double mc = Math.cos(mount.headingRad());
-        double ms = Math.sin(mount.headingRad());
-        motion.begin(n);
-        boolean moved = false;
-        for (int i = 0; i < n; i++) {
-            if (!poses.odometryAt(scan.readingTimeNanos(i), poseMaxGapNanos, beamPose)) {
-                beamPose[0] = referencePose[0];
-                beamPose[1] = referencePose[1];
-                beamPose[2] = referencePose[2];
-            }
-            double c = Math.cos(beamPose[2]);
-            double s = Math.sin(beamPose[2]);
-            // the laser at the beam's time, odometry frame (mm)
-            double lx = beamPose[0] + c * mount.xMm() - s * mount.yMm();
-            double ly = beamPose[1] + s * mount.xMm() + c * mount.yMm();
-            double lc = c * mc - s * ms;
-            double ls = s * mc + c * ms;
-            // relative to the reference laser pose
-            double wx = lx - reference.xMm();
-            double wy = ly - reference.yMm();
-            double dx = (rc * wx + rs * wy) / 1000;
-            double dy = (-rs * wx + rc * wy) / 1000;
-            double dh = Math.atan2(rc * ls - rs * lc, rc * lc + rs * ls);
-            if (dx != 0 || dy != 0 || dh != 0) {
-                moved = true;
-            }
-            motion.set(i, dx, dy, dh);
+        if (beamX.length < n) {
+            beamX = new double[n];
+            beamY = new double[n];
+            beamHeading = new double[n];
         }
-        return moved;
+        if (!poses.beamMotion(scan, mount, reference, poseMaxGapNanos, beamX, beamY, beamHeading)) {
+            return false;
+        }
+        motion.begin(n);
+        for (int i = 0; i < n; i++) {
+            motion.set(i, beamX[i], beamY[i], beamHeading[i]);
+        }
+        return true;
     }
 
     private MapVectors vectors(LaserRangeScanData scan, PoseHistory poses, Pose2D mount, boolean placed,
@@ -265,11 +247,6 @@ public final class ObjectSensor implements ISensor {
                     workspace.objectPartlyHidden(k), workspace.objectVisibleFraction(k)));
         }
         return new MapVectors(vectors, scan.scanCounter(), scan.acquisitionNanos(), scanPose);
-    }
-
-    /** The scan's reference time: when its middle beam was measured (interlaced halves straddle it). */
-    public static long referenceTime(LaserRangeScanData scan) {
-        return readingTime(scan, (scan.count() - 1) / 2.0);
     }
 
     /**

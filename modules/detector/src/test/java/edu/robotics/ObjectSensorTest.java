@@ -15,6 +15,7 @@ import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.testkit.TestSystem;
+import edu.robotics.framework.testkit.world.MovingLaserSimulator;
 import java.time.Duration;
 import java.util.List;
 import java.util.Random;
@@ -340,14 +341,13 @@ class ObjectSensorTest {
      */
     private List<Double> turningErrors(double rate) {
         java.util.function.LongFunction<Pose2D> truth = t -> new Pose2D(0, 0, rate * t / 1e9);
-        List<edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder> cylinders = List.of(
-                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(3, 0, 0.15),
-                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(0, 2.5, 0.12),
-                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(-3.5, 1, 0.2),
-                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(-1, -3.2, 0.15),
-                new edu.robotics.detect.synthetic.MovingLaserSimulator.Cylinder(2.5, -2.5, 0.1));
-        edu.robotics.detect.synthetic.MovingLaserSimulator laser = new edu.robotics.detect.synthetic
-                .MovingLaserSimulator(cylinders, List.of(), new Pose2D(160, 0, 0), 0.005);
+        List<MovingLaserSimulator.Cylinder> cylinders = List.of(
+                new MovingLaserSimulator.Cylinder(3, 0, 0.15),
+                new MovingLaserSimulator.Cylinder(0, 2.5, 0.12),
+                new MovingLaserSimulator.Cylinder(-3.5, 1, 0.2),
+                new MovingLaserSimulator.Cylinder(-1, -3.2, 0.15),
+                new MovingLaserSimulator.Cylinder(2.5, -2.5, 0.1));
+        MovingLaserSimulator laser = new MovingLaserSimulator(cylinders, List.of(), new Pose2D(160, 0, 0), 0.005);
         Random noise = new Random(7);
         long start = sys.clock().nanos();
         List<long[]> events = new java.util.ArrayList<>(); // {due, kind, time}: kind 0 pose, 1 scan

@@ -175,6 +175,14 @@ public final class LaserRangeScanData {
         return acquisitionNanos + i * timeIncrementNanos + ((i & 1) == 1 ? interlaceOffsetNanos : 0);
     }
 
+    /**
+     * The scan's reference time: when its middle beam was measured (interlaced halves straddle it). A
+     * scan placed with one pose is best placed with the pose at this time.
+     */
+    public long middleTimeNanos() {
+        return acquisitionNanos + Math.round((rangesMm.length - 1) / 2.0 * timeIncrementNanos) + interlaceOffsetNanos / 2;
+    }
+
     @Override
     public boolean equals(Object o) {
         return o instanceof LaserRangeScanData s && s.scanCounter == scanCounter

@@ -3,6 +3,7 @@ package edu.robotics.framework.pose;
 import edu.robotics.framework.Post;
 import edu.robotics.framework.Space;
 import edu.robotics.framework.data.BaseState;
+import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.Pose2D;
 import java.util.List;
@@ -221,6 +222,57 @@ public final class PoseHistory {
             return copy(toLo <= toHi ? lo : hi, out);
         }
         return blend(lo, hi, (double) (timeNanos - times[lo]) / span, out);
+    }
+
+    /**
+     * Where the laser was when each beam of a scan was measured, relative to where it was at a reference
+     * time: for beam {@code i}, the pose of the laser at {@code scan.readingTimeNanos(i)} in the laser's
+     * frame at {@code referenceNanos} ({@code xM[i]}, {@code yM[i]} in metres, {@code headingRad[i]}), from
+     * the odometry and the laser's mount. This is what moves every beam of a scan taken while the robot
+     * moves into one frame (motion compensation, "de-skewing"). A beam whose time lies outside the
+     * history gets the reference pose (zero motion). Allocation-free.
+     *
+     * @param mount the laser on the robot ({@code base_link -> laser}, mm and rad)
+     * @return false when there is no odometry at the reference time (the arrays are then untouched), or
+     *         the robot did not move across the scan's beams (all zero)
+     */
+    public boolean beamMotion(LaserRangeScanData scan, Pose2D mount, long referenceNanos, long maxGapNanos,
+                              double[] xM, double[] yM, double[] headingRad) {
+        double[] ref = new double[3];
+        if (!odometryAt(referenceNanos, maxGapNanos, ref)) {
+            return false;
+        }
+        int n = scan.count();
+        double mc = Math.cos(mount.headingRad());
+        double ms = Math.sin(mount.headingRad());
+        // the reference laser pose in the odometry frame
+        double c0 = Math.cos(ref[2]);
+        double s0 = Math.sin(ref[2]);
+        double rx = ref[0] + c0 * mount.xMm() - s0 * mount.yMm();
+        double ry = ref[1] + s0 * mount.xMm() + c0 * mount.yMm();
+        double rh = ref[2] + mount.headingRad();
+        double rc = Math.cos(rh);
+        double rs = Math.sin(rh);
+        boolean moved = false;
+        double[] beam = new double[3];
+        for (int i = 0; i < n; i++) {
+            if (!odometryAt(scan.readingTimeNanos(i), maxGapNanos, beam)) {
+                beam[0] = ref[0];
+                beam[1] = ref[1];
+                beam[2] = ref[2];
+            }
+            double c = Math.cos(beam[2]);
+            double s = Math.sin(beam[2]);
+            double wx = beam[0] + c * mount.xMm() - s * mount.yMm() - rx;
+            double wy = beam[1] + s * mount.xMm() + c * mount.yMm() - ry;
+            double lc = c * mc - s * ms;
+            double ls = s * mc + c * ms;
+            xM[i] = (rc * wx + rs * wy) / 1000;
+            yM[i] = (-rs * wx + rc * wy) / 1000;
+            headingRad[i] = Math.atan2(rc * ls - rs * lc, rc * lc + rs * ls);
+            moved |= xM[i] != 0 || yM[i] != 0 || headingRad[i] != 0;
+        }
+        return moved;
     }
 
     private boolean copy(int k, double[] out) {

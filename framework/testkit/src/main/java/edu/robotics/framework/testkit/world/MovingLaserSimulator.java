@@ -1,4 +1,4 @@
-package edu.robotics.detect.synthetic;
+package edu.robotics.framework.testkit.world;
 
 import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.Pose2D;
