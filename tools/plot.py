@@ -7,7 +7,8 @@
   detector is the reference.
 - ``plot run FILE.mcap OUT.png``: a top view of a run: the scans' points placed with the recorded
   poses (every ``--every``-th scan), the trajectory, the detected objects (objects/vectors in the world
-  frame) and the landmarks.
+  or map frame) and the landmarks. With a localiser in the run (``localiser/pose``) the scans are placed
+  with its corrected poses over its map (``localiser/map``), and the odometry is drawn dashed.
 """
 
 from __future__ import annotations
@@ -99,21 +100,46 @@ def _compose(pose: foxglove.Pose, mount: foxglove.Pose | None):
 
 
 def run_figure(run: recording.Run, every: int = 10, title: str = ""):
+    """The top view. With a localiser in the recording the scans are placed with its corrected poses (the pose
+    it made of each scan) over its map, and both trajectories are drawn; without one, with the odometry."""
     fig, ax = plt.subplots(figsize=(10, 10))
+    if run.grid is not None:
+        x0, y0, cell, rows = run.grid
+        if rows and rows[0]:
+            img = np.array(rows, dtype=float)
+            occupied = np.where(img > 50, 1.0, np.nan)
+            ax.imshow(occupied, origin="lower", cmap="Greys", vmin=0, vmax=1.6, interpolation="nearest",
+                      extent=(x0, x0 + cell * img.shape[1], y0, y0 + cell * img.shape[0]), zorder=0)
+            ax.plot([], [], "s", color="0.35", ms=5, label="localiser's map")
     pose_times = np.array([t for t, _ in run.poses], dtype=np.int64)
-    if every > 0 and run.poses:
+    localised = bool(run.localised)
+    if every > 0 and (run.poses or localised):
         for k, (t, scan) in enumerate(run.scans[::every]):
-            i = int(np.searchsorted(pose_times, t, side="right")) - 1
-            if i < 0:
-                continue
-            lx, ly, lh = _compose(run.poses[i][1], run.laser_mount)
+            pose = run.localised_pose(t) if localised else None
+            if pose is None:
+                if localised:
+                    continue
+                i = int(np.searchsorted(pose_times, t, side="right")) - 1
+                if i < 0:
+                    continue
+                pose = run.poses[i][1]
+            lx, ly, lh = _compose(pose, run.laser_mount)
             n = len(scan.ranges_mm)
             keep = [j for j in range(n) if scan.valid(j)]
             r = np.array([scan.ranges_mm[j] for j in keep]) / 1000.0
             a = np.array([scan.angle(j) for j in keep]) + lh
             ax.plot(lx + r * np.cos(a), ly + r * np.sin(a), ".", color="0.7", ms=1,
-                    label="scan points" if k == 0 else None)
-    if run.poses:
+                    label=("scan points (localised poses)" if localised else "scan points") if k == 0 else None)
+    if localised:
+        xs = [rec["map_pose"]["x_mm"] / 1000 for _, rec in run.localised]
+        ys = [rec["map_pose"]["y_mm"] / 1000 for _, rec in run.localised]
+        ax.plot(xs, ys, "b-", lw=1.2, label="trajectory (localiser, map frame)")
+        ax.plot(xs[:1], ys[:1], "go", label="start")
+        ax.plot(xs[-1:], ys[-1:], "rs", label="end")
+        if run.poses:
+            ax.plot([p.x_mm / 1000 for _, p in run.poses], [p.y_mm / 1000 for _, p in run.poses], "--",
+                    color="tab:cyan", lw=0.8, label="odometry")
+    elif run.poses:
         xs = [p.x_mm / 1000 for _, p in run.poses]
         ys = [p.y_mm / 1000 for _, p in run.poses]
         ax.plot(xs, ys, "b-", lw=1.2, label="trajectory")
@@ -122,7 +148,7 @@ def run_figure(run: recording.Run, every: int = 10, title: str = ""):
     first = True
     for _, cylinders in run.objects:
         for c in cylinders:
-            if c.frame_id != "world":
+            if c.frame_id not in ("world", "map"):
                 continue
             ax.add_patch(plt.Circle((c.x_m, c.y_m), c.radius_m, color="orange", alpha=0.25,
                                     label="detected objects" if first else None))

@@ -12,6 +12,8 @@ REP 117 floats: +inf no return, -inf too close, nan error.
 
 from __future__ import annotations
 
+import base64
+import bisect
 import json
 import math
 from dataclasses import dataclass, field
@@ -103,6 +105,24 @@ class Run:
     landmarks: dict[str, tuple[float, float, float]] = field(default_factory=dict)
     laser_mount: foxglove.Pose | None = None
     corrupt: int = 0
+    # the localiser's results (``localiser/pose``, JSON records): (log time, record), in order
+    localised: list[tuple[int, dict]] = field(default_factory=list)
+    # the localiser's last map (``localiser/map``, foxglove.Grid): origin x, y (m), cell (m), rows of int8
+    grid: tuple[float, float, float, list[list[int]]] | None = None
+
+    def localised_pose(self, log_time: int) -> foxglove.Pose | None:
+        """The corrected pose the localiser made of the scan logged at ``log_time``: its first result
+        logged at or after it (the localiser posts right after each scan); None without a localiser."""
+        i = bisect.bisect_left(self._localised_times(), log_time)
+        if i == len(self.localised):
+            return None
+        p = self.localised[i][1]["map_pose"]
+        return foxglove.Pose(p["x_mm"], p["y_mm"], p["heading_rad"])
+
+    def _localised_times(self) -> list[int]:
+        if getattr(self, "_times", None) is None or len(self._times) != len(self.localised):
+            self._times = [t for t, _ in self.localised]
+        return self._times
 
 
 class _Decoders:
@@ -226,6 +246,16 @@ def iter_scans(path: Path, topic: str | None = None) -> Iterator[tuple[int, foxg
             yield message.log_time, _decode_scan(decoders, schema, channel, message)
 
 
+def _decode_grid(m: dict) -> tuple[float, float, float, list[list[int]]]:
+    """A foxglove.Grid with one int8 field (the localiser's occupancy, 0-100 or -1): origin, cell, rows."""
+    data = base64.b64decode(m["data"])
+    cols = int(m["column_count"])
+    stride = int(m["row_stride"])
+    rows = [[b - 256 if b > 127 else b for b in data[r * stride:r * stride + cols]] for r in range(len(data) // stride)]
+    pos = m["pose"]["position"]
+    return float(pos["x"]), float(pos["y"]), float(m["cell_size"]["x"]), rows
+
+
 def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot/pose",
              objects_topic: str = "objects/vectors") -> Run:
     """Everything a top view needs. Messages that do not decode are counted in ``Run.corrupt``."""
@@ -242,6 +272,10 @@ def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot
                     run.laser_mount = _decode_transform(decoders, schema, channel, message).pose
                 elif channel.topic == objects_topic and name == foxglove.SCENE_UPDATE:
                     run.objects.append((message.log_time, foxglove.decode_scene_update(message.data)))
+                elif channel.topic == "localiser/pose" and channel.message_encoding == "json":
+                    run.localised.append((message.log_time, json.loads(message.data)))
+                elif channel.topic == "localiser/map" and name == "foxglove.Grid":
+                    run.grid = _decode_grid(json.loads(message.data))
                 elif channel.topic.startswith("landmarks/") and channel.message_encoding == "json":
                     m = json.loads(message.data)
                     run.landmarks[m.get("id", channel.topic)] = (float(m["x_m"]), float(m["y_m"]),

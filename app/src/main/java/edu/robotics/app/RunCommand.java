@@ -58,7 +58,8 @@ public final class RunCommand implements Callable<Integer> {
     Path record;
 
     @Option(names = "--record-laser-mount", paramLabel = "X_MM,Y_MM,HEADING_DEG", defaultValue = "160,0,0",
-            description = "laser position on the robot for the recorded base_link->laser transform"
+            description = "deprecated: the recorder writes the mount every scan carries (lms200.mount, hokuyo.mount);"
+                    + " given, this replaces it in the recording; otherwise it is used only for scans that carry none"
                     + " (default: ${DEFAULT-VALUE}, the P3AT mounting)")
     String laserMount;
 
@@ -130,6 +131,15 @@ public final class RunCommand implements Callable<Integer> {
             err.flush();
             return 2;
         }
+        if (record != null && spec.commandLine().getParseResult().hasMatchedOption("--record-laser-mount")) {
+            LoggerFactory.getLogger("robot.recorder").warn("--record-laser-mount is deprecated: the laser mount is the"
+                    + " device parameter lms200.mount or hokuyo.mount, which every scan carries; the recording uses {}"
+                    + " instead of the scans' mount", laserMount);
+            channels = channels.withMountOverride(mount);
+        }
+        // a localiser in the system: the recording's frames are map -> odom -> base_link (REP 105)
+        channels = channels.withLocalised(plan.modules().stream()
+                .anyMatch(m -> m.instance() instanceof edu.robotics.framework.pose.Localiser));
         RobotSystem system = new RobotSystem(plan, new ThreadScheduler());
         system.installShutdownHook();
         RecorderShutdown recorder = null;
@@ -211,16 +221,7 @@ public final class RunCommand implements Callable<Integer> {
     }
 
     static Pose2D parseMount(String text) {
-        String[] parts = text.split(",");
-        if (parts.length != 3) {
-            throw new IllegalArgumentException("expected X_MM,Y_MM,HEADING_DEG (e.g. 160,0,0), got '" + text + "'");
-        }
-        try {
-            return new Pose2D(Double.parseDouble(parts[0].trim()), Double.parseDouble(parts[1].trim()),
-                    Math.toRadians(Double.parseDouble(parts[2].trim())));
-        } catch (IllegalArgumentException e) {
-            throw new IllegalArgumentException("expected three numbers X_MM,Y_MM,HEADING_DEG, got '" + text + "'");
-        }
+        return Pose2D.parse(text);
     }
 
     /** Stops the system, then finishes the recording: as an exit action at shutdown, or from the main thread. */

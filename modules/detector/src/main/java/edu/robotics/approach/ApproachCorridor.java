@@ -6,7 +6,7 @@ import edu.robotics.framework.data.Pose2D;
 /**
  * Whether the straight drive from the robot to an approach point is free, judged from the latest
  * laser scan: no valid return may lie in the corridor as wide as the robot (plus a margin) between
- * where the drive starts and the goal. The drive tasks go straight, so an object seen behind a wall,
+ * where the drive starts (level with the laser) and the goal. The drive tasks go straight, so an object seen behind a wall,
  * or past the end of a bench, must not be approached from where the robot stands; it stays a candidate
  * and is approached once the robot has moved to where the way is clear.
  *
@@ -47,6 +47,9 @@ public final class ApproachCorridor {
         double uy = gy / length;
         double c = Math.cos(laser.headingRad());
         double s = Math.sin(laser.headingRad());
+        // the corridor starts level with the laser, as a scan sees it: returns beside or behind the laser
+        // are beside the robot's own body, which a turn towards the goal sweeps past, not the way ahead
+        double start = Math.max(0, (laser.xMm() - fromXMm) * ux + (laser.yMm() - fromYMm) * uy);
         double nearest = Double.NaN;
         for (int i = 0; i < scan.count(); i++) {
             if (!scan.isValid(i)) {
@@ -60,7 +63,7 @@ public final class ApproachCorridor {
             double px = laser.xMm() + c * lx - s * ly - fromXMm;
             double py = laser.yMm() + s * lx + c * ly - fromYMm;
             double along = px * ux + py * uy;
-            if (along <= 0 || along > length) {
+            if (along <= start || along > length) {
                 continue;
             }
             double across = Math.abs(px * uy - py * ux);

@@ -56,6 +56,12 @@ class ApproachCorridorTest {
     }
 
     @Test
+    void aReturnBesideTheLaserIsBesideTheRobotNotOnTheWay() {
+        // a wall 0.2 m to the laser's left, seen by its leftmost beam: beside the robot's body
+        assertThat(corridor.firstObstacleMm(onePoint(0, 200), MOUNT, 0, 0, 3000, 0)).isNaN();
+    }
+
+    @Test
     void aScanTakenBeforeTheRobotMovedOnIsPlacedWhereItWasTaken() {
         // the scan was taken at x = 0; the robot has since driven to x = 500: the return 1 m ahead of the
         // laser then (x = 1.16 m) is 0.66 m ahead now

@@ -3,12 +3,15 @@ package edu.robotics.recording;
 import edu.robotics.framework.data.DeviceBytes;
 import edu.robotics.framework.Post;
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.MapLandmark;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
+import edu.robotics.framework.data.OccupancyGrid;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.mcap.schema.FoxgloveFrameTransform;
 import edu.robotics.mcap.schema.FoxgloveLaserScan;
+import edu.robotics.mcap.schema.FoxgloveMapMessages;
 import edu.robotics.mcap.schema.FoxgloveProtobuf;
 import edu.robotics.mcap.schema.FoxgloveSceneUpdate;
 import edu.robotics.mcap.schema.LaserScanMessage;
@@ -19,13 +22,11 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
-import java.util.Set;
 
 /**
  * The one place that decides how the collaboration space's posts become messages: for each post the
@@ -52,6 +53,12 @@ import java.util.Set;
  * on {@code /tf}</td></tr>
  * <tr><td>detected objects</td><td colspan="2">{@code foxglove.SceneUpdate} cylinders (JSON in both)</td>
  * <td>{@code visualization_msgs/msg/MarkerArray}</td></tr>
+ * <tr><td>the localiser's pose ({@code localiser/pose}), with a localiser</td><td colspan="2">the record as JSON;
+ * {@code foxglove.FrameTransform} {@code map -> odom} on {@code localiser/map_to_odom}; {@code foxglove.PoseInFrame}
+ * (the corrected trajectory) on {@code localiser/trajectory}</td><td>the same JSON as {@code std_msgs/msg/String};
+ * {@code map -> odom} on {@code /tf}; {@code geometry_msgs/msg/PoseStamped} on {@code /localiser/trajectory}</td></tr>
+ * <tr><td>the localiser's map ({@code localiser/map})</td><td colspan="2">{@code foxglove.Grid}, int8 occupancy
+ * (JSON in both)</td><td>{@code nav_msgs/msg/OccupancyGrid}</td></tr>
  * <tr><td>landmarks, task events, health, sonar, any record</td><td colspan="2">JSON
  * ({@link PostEncoding})</td><td>{@code std_msgs/msg/String} holding the same JSON (landmarks:
  * MarkerArray)</td></tr>
@@ -66,8 +73,12 @@ import java.util.Set;
  */
 public final class ChannelCatalogue {
 
-    /** Parent frame of recorded robot poses: the frame {@code MapVector}s call {@code world}. */
+    /** Parent frame of recorded robot poses without a localiser: the frame {@code MapVector}s call {@code world}. */
     public static final String WORLD_FRAME = "world";
+    /** Topic of the {@code map -> odom} transform (foxglove format). */
+    public static final String MAP_TO_ODOM_TOPIC = "localiser/map_to_odom";
+    /** Topic of the corrected trajectory ({@code foxglove.PoseInFrame} in the map frame). */
+    public static final String TRAJECTORY_TOPIC = "localiser/trajectory";
     /** Child frame of the robot pose, parent of the laser frames. */
     public static final String BASE_FRAME = "base_link";
     /** Topic prefix of the laser mounting transforms (foxglove format). */
@@ -121,16 +132,27 @@ public final class ChannelCatalogue {
      *
      * @param format     message family
      * @param encoding   encoding of the Foxglove schemas (ignored for ros2)
-     * @param laserMount pose of the laser on the robot ({@code base_link}), mm and rad
-     * @param style      how objects are drawn
+     * @param laserMount    pose of the laser on the robot ({@code base_link}), mm and rad, for scans that carry
+     *                      none (or for every scan with {@code overrideMount})
+     * @param style         how objects are drawn
+     * @param overrideMount whether {@code laserMount} replaces the mount the scans carry (the deprecated
+     *                      {@code --record-laser-mount})
+     * @param localised     whether a localiser runs: the robot pose is then {@code odom -> base_link} under
+     *                      {@code map -> odom} (REP 105), else {@code world -> base_link}
      */
-    public record Settings(Format format, Encoding encoding, Pose2D laserMount, FoxgloveSceneUpdate.Style style) {
+    public record Settings(Format format, Encoding encoding, Pose2D laserMount, FoxgloveSceneUpdate.Style style,
+                           boolean overrideMount, boolean localised) {
         /**
          * Foxglove schemas as protobuf (readings without a distance are not drawn by the viewers; see
          * docs/recordings.md), laser 160 mm ahead of the centre (P3AT).
          */
         public static final Settings DEFAULT = new Settings(Format.FOXGLOVE, Encoding.PROTOBUF,
                 new Pose2D(160, 0, 0), FoxgloveSceneUpdate.Style.DEFAULT);
+
+        /** Scans' own mounts, no localiser. */
+        public Settings(Format format, Encoding encoding, Pose2D laserMount, FoxgloveSceneUpdate.Style style) {
+            this(format, encoding, laserMount, style, false, false);
+        }
 
         public Settings {
             Objects.requireNonNull(format, "format");
@@ -140,15 +162,36 @@ public final class ChannelCatalogue {
         }
 
         public Settings withFormat(Format v) {
-            return new Settings(v, encoding, laserMount, style);
+            return new Settings(v, encoding, laserMount, style, overrideMount, localised);
         }
 
         public Settings withEncoding(Encoding v) {
-            return new Settings(format, v, laserMount, style);
+            return new Settings(format, v, laserMount, style, overrideMount, localised);
         }
 
+        /** The mount for scans that carry none. */
         public Settings withLaserMount(Pose2D v) {
-            return new Settings(format, encoding, v, style);
+            return new Settings(format, encoding, v, style, overrideMount, localised);
+        }
+
+        /** A mount that replaces the one every scan carries (the deprecated {@code --record-laser-mount}). */
+        public Settings withMountOverride(Pose2D v) {
+            return new Settings(format, encoding, v, style, true, localised);
+        }
+
+        /** With or without a localiser in the system (REP 105 frames). */
+        public Settings withLocalised(boolean v) {
+            return new Settings(format, encoding, laserMount, style, overrideMount, v);
+        }
+
+        /** The parent frame of the robot's odometric pose: {@code odom} under a localiser, else {@code world}. */
+        public String odometryFrame() {
+            return localised ? LocalisedPose.ODOM_FRAME : WORLD_FRAME;
+        }
+
+        /** The fixed frame objects and landmarks are in: {@code map} under a localiser, else {@code world}. */
+        public String fixedFrame() {
+            return localised ? LocalisedPose.MAP_FRAME : WORLD_FRAME;
         }
     }
 
@@ -192,7 +235,8 @@ public final class ChannelCatalogue {
     private final long epochOffsetNanos;
     private final Map<ChannelKey, Channel> channels = new LinkedHashMap<>();
     private final Map<String, byte[]> schemaCache = new HashMap<>();
-    private final Set<String> mountedFrames = new HashSet<>();
+    /** The mount last written for each laser frame. */
+    private final Map<String, Pose2D> mounts = new HashMap<>();
 
     /** @param epochOffsetNanos wall-clock time of clock time 0 ({@code Clock.epochOffsetNanos()}) */
     public ChannelCatalogue(Settings settings, long epochOffsetNanos) {
@@ -241,10 +285,15 @@ public final class ChannelCatalogue {
         List<Message> out = new ArrayList<>(2);
         if (v instanceof LaserRangeScanData scan) {
             long t = epochNanos(scan.acquisitionNanos());
-            if (mountedFrames.add(scan.frameId())) {
-                out.add(mount(scan.frameId(), Math.min(t, logTime)));
+            Pose2D mount = settings.overrideMount() ? settings.laserMount() : scan.mount().orElse(settings.laserMount());
+            if (!mount.equals(mounts.put(scan.frameId(), mount))) {
+                out.add(mount(scan.frameId(), mount, Math.min(t, logTime)));
             }
             out.add(scan(post, scan, t, logTime));
+        } else if (v instanceof LocalisedPose localised) {
+            localisation(post, localised, logTime, out);
+        } else if (v instanceof OccupancyGrid grid) {
+            out.add(grid(post, grid));
         } else if (v instanceof Pose2D pose) {
             pose(post, key, pose, logTime, out);
         } else if (v instanceof MapVectors objects) {
@@ -265,8 +314,8 @@ public final class ChannelCatalogue {
         return out;
     }
 
-    private Message mount(String frame, long t) {
-        FoxgloveFrameTransform mount = ScanMessages.transform(t, BASE_FRAME, frame, settings.laserMount());
+    private Message mount(String frame, Pose2D laserMount, long t) {
+        FoxgloveFrameTransform mount = ScanMessages.transform(t, BASE_FRAME, frame, laserMount);
         if (ros2()) {
             Map<String, String> latched = Map.of("offered_qos_profiles", LATCHED_QOS);
             Channel c = channel(ROS_TF_STATIC, Pose2D.class, RECORDER,
@@ -300,12 +349,17 @@ public final class ChannelCatalogue {
 
     /** The transform a pose is recorded as: {@code robot/pose} as world to base_link, else world to key_name. */
     public static FoxgloveFrameTransform poseTransform(String key, Pose2D pose, long epochNanos) {
+        return poseTransform(WORLD_FRAME, key, pose, epochNanos);
+    }
+
+    /** The same under another parent frame ({@code odom} when a localiser runs). */
+    public static FoxgloveFrameTransform poseTransform(String parent, String key, Pose2D pose, long epochNanos) {
         String child = key.equals(Pose2D.ROBOT_POSE.name()) ? BASE_FRAME : key.replace('/', '_');
-        return ScanMessages.transform(epochNanos, WORLD_FRAME, child, pose);
+        return ScanMessages.transform(epochNanos, parent, child, pose);
     }
 
     private void pose(Post<?> post, String key, Pose2D pose, long t, List<Message> out) {
-        FoxgloveFrameTransform tf = poseTransform(key, pose, t);
+        FoxgloveFrameTransform tf = poseTransform(settings.odometryFrame(), key, pose, t);
         if (!ros2()) {
             out.add(new Message(channel(post, transformSpec()), t, encodeTransform(tf)));
             return;
@@ -317,6 +371,54 @@ public final class ChannelCatalogue {
                     ros2Spec(Ros2Messages.TF_MESSAGE, Ros2Messages.TF_MESSAGE_TEXT, Map.of()));
             out.add(new Message(c, t, Ros2Messages.encodeTf(List.of(tf))));
         }
+    }
+
+    /**
+     * A localiser's result: the record itself (JSON, for tools), the {@code map -> odom} transform (which
+     * hangs the odometry under the map, so a viewer draws every scan where the localiser put it) and the
+     * corrected robot pose as a pose in the map frame (the trajectory).
+     */
+    private void localisation(Post<?> post, LocalisedPose l, long logTime, List<Message> out) {
+        out.add(generic(post, l, logTime));
+        long t = epochNanos(l.timeNanos());
+        FoxgloveFrameTransform correction = ScanMessages.transform(t, LocalisedPose.MAP_FRAME, LocalisedPose.ODOM_FRAME,
+                l.mapToOdom());
+        FoxgloveFrameTransform trajectory = ScanMessages.transform(t, LocalisedPose.MAP_FRAME, BASE_FRAME, l.mapPose());
+        if (ros2()) {
+            Channel tf = channel(ROS_TF, Pose2D.class, post.source(),
+                    ros2Spec(Ros2Messages.TF_MESSAGE, Ros2Messages.TF_MESSAGE_TEXT, Map.of()));
+            out.add(new Message(tf, logTime, Ros2Messages.encodeTf(List.of(correction))));
+            out.add(new Message(channel(TRAJECTORY_TOPIC, Pose2D.class, post.source(), ros2Spec(
+                    Ros2Messages.POSE_STAMPED, Ros2Messages.POSE_STAMPED_TEXT, Map.of())), logTime,
+                    Ros2Messages.encodePoseStamped(trajectory)));
+            return;
+        }
+        out.add(new Message(channel(MAP_TO_ODOM_TOPIC, Pose2D.class, post.source(), transformSpec()), logTime,
+                encodeTransform(correction)));
+        Spec poseSpec = protobuf()
+                ? new Spec(FoxgloveProtobuf.POSE_IN_FRAME, ProtobufSchemas.SCHEMA_ENCODING,
+                        protobufSchema(FoxgloveProtobuf.POSE_IN_FRAME), ProtobufSchemas.MESSAGE_ENCODING, Map.of())
+                : new Spec(FoxgloveMapMessages.POSE_IN_FRAME, FoxgloveMapMessages.SCHEMA_ENCODING,
+                        schema(new String(FoxgloveMapMessages.poseInFrameSchemaData(), StandardCharsets.UTF_8)),
+                        FoxgloveMapMessages.MESSAGE_ENCODING, Map.of());
+        out.add(new Message(channel(TRAJECTORY_TOPIC, Pose2D.class, post.source(), poseSpec), logTime,
+                protobuf() ? FoxgloveProtobuf.encodePoseInFrame(trajectory)
+                        : FoxgloveMapMessages.encodePoseInFrame(trajectory)));
+    }
+
+    /** A map snapshot as {@code foxglove.Grid} (JSON) or {@code nav_msgs/msg/OccupancyGrid}. */
+    private Message grid(Post<?> post, OccupancyGrid g) {
+        long t = epochNanos(g.timeNanos());
+        byte[] cells = g.cells();
+        if (ros2()) {
+            return new Message(channel(post, ros2Spec(Ros2Messages.OCCUPANCY_GRID, Ros2Messages.OCCUPANCY_GRID_TEXT,
+                    Map.of())), t, Ros2Messages.encodeOccupancyGrid(t, g.frameId(), g.originXMm() / 1000,
+                    g.originYMm() / 1000, g.resolutionMm() / 1000, g.columns(), g.rows(), cells));
+        }
+        return new Message(channel(post, new Spec(FoxgloveMapMessages.GRID, FoxgloveMapMessages.SCHEMA_ENCODING,
+                schema(new String(FoxgloveMapMessages.gridSchemaData(), StandardCharsets.UTF_8)),
+                FoxgloveMapMessages.MESSAGE_ENCODING, Map.of())), t, FoxgloveMapMessages.encodeGrid(t, g.frameId(),
+                g.originXMm() / 1000, g.originYMm() / 1000, g.resolutionMm() / 1000, g.columns(), cells));
     }
 
     private Spec transformSpec() {
@@ -339,7 +441,7 @@ public final class ChannelCatalogue {
             for (int i = 0; i < vectors.size(); i++) {
                 markers.add(marker("objects", i, ScanMessages.cylinder("object-" + i, vectors.get(i))));
             }
-            String frame = vectors.isEmpty() ? WORLD_FRAME : vectors.get(0).frameId();
+            String frame = vectors.isEmpty() ? settings.fixedFrame() : vectors.get(0).frameId();
             return new Message(channel(post, ros2Spec(Ros2Messages.MARKER_ARRAY, Ros2Messages.MARKER_ARRAY_TEXT,
                     Map.of())), logTime, Ros2Messages.encodeMarkers(t, frame, markers));
         }
@@ -365,10 +467,11 @@ public final class ChannelCatalogue {
     private Message landmark(Post<?> post, MapLandmark l, long t) {
         FoxgloveSceneUpdate.Style s = settings.style();
         String text = new String(PostEncoding.encode(l), StandardCharsets.UTF_8);
-        Ros2Messages.CylinderMarker m = new Ros2Messages.CylinderMarker("landmarks/" + l.id(), 0, WORLD_FRAME, l.xM(),
-                l.yM(), 2 * l.radiusM(), s.heightM(), new float[] {0.1f, 0.8f, 0.2f, (float) s.a()}, text);
+        Ros2Messages.CylinderMarker m = new Ros2Messages.CylinderMarker("landmarks/" + l.id(), 0,
+                settings.fixedFrame(), l.xM(), l.yM(), 2 * l.radiusM(), s.heightM(),
+                new float[] {0.1f, 0.8f, 0.2f, (float) s.a()}, text);
         return new Message(channel(post, ros2Spec(Ros2Messages.MARKER_ARRAY, Ros2Messages.MARKER_ARRAY_TEXT,
-                Map.of())), t, Ros2Messages.encodeMarkers(t, WORLD_FRAME, List.of(m)));
+                Map.of())), t, Ros2Messages.encodeMarkers(t, settings.fixedFrame(), List.of(m)));
     }
 
     private Message generic(Post<?> post, Object v, long t) {

@@ -11,6 +11,8 @@ import edu.robotics.framework.ManualClock;
 import edu.robotics.framework.data.DeviceBytes;
 import edu.robotics.framework.data.DeviceHealth;
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.LocalisedPose;
+import edu.robotics.framework.data.OccupancyGrid;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
@@ -125,6 +127,93 @@ class FlightRecorderTest {
         assertThat(ScanMessages.pose(t).yMm()).isCloseTo(-10, within(1e-6));
         assertThat(t.headingRad()).isCloseTo(0.1, within(1e-9));
         assertThat(messages(file, "laser/scan")).hasSize(3);
+    }
+
+    @Test
+    void theMountAScanCarriesIsWrittenAndWrittenAgainWhenItChanges() throws Exception {
+        Path file = dir.resolve("own-mount.mcap");
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, JSON_OPTIONS)) {
+            for (int i = 0; i < 4; i++) {
+                Pose2D mount = i < 2 ? new Pose2D(120, 30, 0) : new Pose2D(120, 30, Math.PI);
+                space.post("laser", LaserRangeScanData.KEY, scan(i, clock.nanos()).toBuilder().mount(mount).build());
+                clock.advance(Duration.ofMillis(200));
+            }
+        }
+        List<McapMessage> mounts = messages(file, "transforms/laser");
+        assertThat(mounts).hasSize(2);
+        assertThat(ScanMessages.pose(FoxgloveFrameTransform.decode(mounts.get(0).data())).xMm())
+                .isCloseTo(120, within(1e-6));
+        assertThat(Math.abs(FoxgloveFrameTransform.decode(mounts.get(1).data()).headingRad()))
+                .isCloseTo(Math.PI, within(1e-9));
+    }
+
+    @Test
+    void theDeprecatedMountOptionReplacesTheScansMount() throws Exception {
+        Path file = dir.resolve("override.mcap");
+        FlightRecorder.Options opts = JSON_OPTIONS.withChannels(JSON_OPTIONS.channels()
+                .withMountOverride(new Pose2D(300, 0, 0)));
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, opts)) {
+            space.post("laser", LaserRangeScanData.KEY, scan(1, clock.nanos()).toBuilder()
+                    .mount(new Pose2D(160, 0, 0)).build());
+        }
+        FoxgloveFrameTransform t = FoxgloveFrameTransform.decode(messages(file, "transforms/laser").get(0).data());
+        assertThat(ScanMessages.pose(t).xMm()).isCloseTo(300, within(1e-6));
+    }
+
+    @Test
+    void withALocaliserTheOdometryHangsUnderTheMapAndTheCorrectedTrajectoryIsWritten() throws Exception {
+        Path file = dir.resolve("localised.mcap");
+        FlightRecorder.Options opts = JSON_OPTIONS.withChannels(JSON_OPTIONS.channels().withLocalised(true));
+        Pose2D odometry = new Pose2D(1000, 0, 0);
+        Pose2D correction = new Pose2D(50, 20, 0.1);
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, opts)) {
+            space.post("base", Pose2D.ROBOT_POSE, odometry);
+            space.post("ScanMatcher", LocalisedPose.KEY, new LocalisedPose(clock.nanos(), 3,
+                    correction.compose(odometry), odometry, correction,
+                    new LocalisedPose.Covariance(4, 0, 9, 0, 0, 1e-6), LocalisedPose.Quality.MATCHED, 0.9, 120));
+        }
+        FoxgloveFrameTransform pose = FoxgloveFrameTransform.decode(messages(file, "robot/pose").get(0).data());
+        assertThat(pose.parentFrameId()).isEqualTo("odom");
+        FoxgloveFrameTransform tf = FoxgloveFrameTransform.decode(
+                messages(file, ChannelCatalogue.MAP_TO_ODOM_TOPIC).get(0).data());
+        assertThat(tf.parentFrameId()).isEqualTo("map");
+        assertThat(tf.childFrameId()).isEqualTo("odom");
+        assertThat(ScanMessages.pose(tf).xMm()).isCloseTo(50, within(1e-6));
+        McapMessage trajectory = messages(file, ChannelCatalogue.TRAJECTORY_TOPIC).get(0);
+        assertThat(trajectory.schema().name()).isEqualTo("foxglove.PoseInFrame");
+        JsonNode p = JSON.readTree(trajectory.data());
+        assertThat(p.get("frame_id").asText()).isEqualTo("map");
+        assertThat(p.get("pose").get("position").get("x").asDouble())
+                .isCloseTo(correction.compose(odometry).xMm() / 1000, within(1e-9));
+        JsonNode record = JSON.readTree(messages(file, "localiser/pose").get(0).data());
+        assertThat(record.get("quality").asText()).isEqualTo("MATCHED");
+        assertThat(record.get("map_to_odom").get("x_mm").asDouble()).isCloseTo(50, within(1e-9));
+    }
+
+    @Test
+    void theLocalisersMapIsAFoxgloveGridOfOccupancy() throws Exception {
+        Path file = dir.resolve("map.mcap");
+        byte[] cells = {-1, 100, 0, -1, 100, 100};
+        try (FlightRecorder rec = FlightRecorder.start(space, clock, file, Options.localised())) {
+            space.post("ScanMatcher", OccupancyGrid.KEY, new OccupancyGrid("map", clock.nanos(), -1000, 500, 50, 3, 2,
+                    cells));
+        }
+        McapMessage m = messages(file, "localiser/map").get(0);
+        assertThat(m.schema().name()).isEqualTo("foxglove.Grid");
+        JsonNode g = JSON.readTree(m.data());
+        assertThat(g.get("frame_id").asText()).isEqualTo("map");
+        assertThat(g.get("column_count").asInt()).isEqualTo(3);
+        assertThat(g.get("cell_size").get("x").asDouble()).isEqualTo(0.05);
+        assertThat(g.get("pose").get("position").get("x").asDouble()).isEqualTo(-1.0);
+        assertThat(g.get("fields").get(0).get("name").asText()).isEqualTo("occupancy");
+        assertThat(java.util.Base64.getDecoder().decode(g.get("data").asText())).containsExactly(cells);
+    }
+
+    /** Option sets for the localiser's tests. */
+    private static final class Options {
+        static FlightRecorder.Options localised() {
+            return JSON_OPTIONS.withChannels(JSON_OPTIONS.channels().withLocalised(true));
+        }
     }
 
     @Test

@@ -23,6 +23,7 @@ public final class Ros2Messages {
     public static final String MARKER_ARRAY = "visualization_msgs/msg/MarkerArray";
     public static final String STRING = "std_msgs/msg/String";
     public static final String UINT8_MULTI_ARRAY = "std_msgs/msg/UInt8MultiArray";
+    public static final String OCCUPANCY_GRID = "nav_msgs/msg/OccupancyGrid";
 
     /** {@code visualization_msgs/Marker} type CYLINDER. */
     public static final int MARKER_CYLINDER = 3;
@@ -92,6 +93,12 @@ public final class Ros2Messages {
             String.join("\n", "MultiArrayLayout layout", "uint8[] data"),
             String.join("\n", "MSG: std_msgs/MultiArrayLayout", "MultiArrayDimension[] dim", "uint32 data_offset"),
             String.join("\n", "MSG: std_msgs/MultiArrayDimension", "string label", "uint32 size", "uint32 stride"));
+
+    /** {@code nav_msgs/msg/OccupancyGrid}. */
+    public static final String OCCUPANCY_GRID_TEXT = definition(String.join("\n", "std_msgs/Header header",
+            "MapMetaData info", "int8[] data"), HEADER, TIME,
+            String.join("\n", "MSG: nav_msgs/MapMetaData", "builtin_interfaces/Time map_load_time", "float32 resolution",
+                    "uint32 width", "uint32 height", "geometry_msgs/Pose origin"), POSE, POINT, QUATERNION);
 
     private Ros2Messages() {
     }
@@ -227,6 +234,23 @@ public final class Ros2Messages {
     }
 
     /** A {@code std_msgs/msg/String}. */
+    /**
+     * A {@code nav_msgs/msg/OccupancyGrid}: cells row by row from the origin's row, 0-100 or -1.
+     *
+     * @param originXM x of the corner of cell (0, 0), m
+     */
+    public static byte[] encodeOccupancyGrid(long stampNanos, String frameId, double originXM, double originYM,
+                                             double cellM, int columns, int rows, byte[] cells) {
+        CdrWriter w = new CdrWriter();
+        header(w, stampNanos, frameId);
+        w.int32(Math.toIntExact(stampNanos / 1_000_000_000L)).uint32(stampNanos % 1_000_000_000L);
+        w.float32((float) cellM).uint32(columns).uint32(rows);
+        w.float64(originXM).float64(originYM).float64(0);
+        w.float64(0).float64(0).float64(0).float64(1);
+        w.uint8Sequence(cells);
+        return w.toByteArray();
+    }
+
     public static byte[] encodeString(String data) {
         return new CdrWriter().string(data).toByteArray();
     }
