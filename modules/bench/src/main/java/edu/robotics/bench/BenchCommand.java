@@ -41,6 +41,8 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new Lms200Figures());
         all.add(new HokuyoFigures());
         all.add(new ReplayFigures());
+        all.add(new LocaliserFigures());
+        all.add(new TurningFigures());
         return all;
     }
 

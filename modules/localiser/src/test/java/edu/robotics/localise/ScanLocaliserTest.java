@@ -1,20 +1,20 @@
 package edu.robotics.localise;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.testkit.world.DrivenRun;
 import edu.robotics.framework.testkit.world.MovingLaserSimulator;
+import edu.robotics.framework.testkit.world.Worlds;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 class ScanLocaliserTest {
     private static final long SCAN_NANOS = 213_120_000L;
-    private static final List<double[]> TOUR = List.of(new double[] {1, 1}, new double[] {4, 1.5},
-            new double[] {4, 6.5}, new double[] {7, 7}, new double[] {8.5, 4}, new double[] {6, 3.7},
-            new double[] {2.5, 3.5});
+    private static final List<double[]> TOUR = Worlds.COURSE_TOUR;
 
     /** The localiser over a driven run; returns {localised error m, odometry error m} at the end, world frame. */
     private static double[] drive(DrivenRun run, MovingLaserSimulator laser, ScanLocaliser localiser, long seed) {
@@ -98,6 +98,6 @@ class ScanLocaliserTest {
                 elsewhere[0].length);
 
         assertThat(r.quality()).isEqualTo(LocalisedPose.Quality.LOST);
-        assertThat(r.mapPose().xMm()).isCloseTo(50, org.assertj.core.api.Assertions.within(1e-6));
+        assertThat(r.mapPose().xMm()).isCloseTo(50, within(1e-6));
     }
 }
