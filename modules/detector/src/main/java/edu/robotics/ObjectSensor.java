@@ -16,6 +16,7 @@ import edu.robotics.framework.Post;
 import edu.robotics.framework.SensorSchedule;
 import edu.robotics.framework.Space;
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.MapVector;
 import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
@@ -43,6 +44,7 @@ import org.slf4j.Logger;
  *       second-derivative image, for plots and debugging ({@code ObjectSensor.post_features}).</li>
  * </ul>
  * Scans posted faster than it runs are coalesced: the newest is processed, each scan at most once.
+ * With a localiser, a scan is placed with the localiser's correction of that same scan ({@link #sense}).
  * The detector itself allocates nothing per scan; the posted values are new immutable objects.
  * Details and parameters: docs/object-detector.md.
  */
@@ -66,6 +68,8 @@ public final class ObjectSensor implements ISensor {
     private Pose2D mountOverride;
     private long poseMaxGapNanos;
     private long lastSequence = -1;
+    /** A scan waiting for the localiser's result of it; null when none is. */
+    private LaserRangeScanData waiting;
     private double refusedStepRad = Double.NaN;
     private boolean reportedNoPose;
     private long scans;
@@ -152,18 +156,57 @@ public final class ObjectSensor implements ISensor {
 
     @Override
     public SensorSchedule schedule() {
-        return SensorSchedule.onPost(scanKey);
+        return SensorSchedule.onPost(scanKey, LocalisedPose.KEY);
     }
 
+    /**
+     * A new scan, or a localiser's result. Without a localiser every scan is processed when it comes. With
+     * one (once it has posted), a scan waits for the localiser's result of that same scan and is placed
+     * with its {@code map -> odom}: the newest correction is the previous scan's, and in a turn blocked
+     * by an obstacle the odometry runs ahead of the robot by 20 degrees a second, which one scan's age
+     * turns into 4 degrees, 25 cm at 3.5 m. A scan the localiser gives nothing for (it skipped it, or
+     * reads another laser) is placed with the newest correction when the next scan comes: nothing is
+     * dropped, it is one scan late.
+     */
     @Override
     public void sense() {
+        Optional<LocalisedPose> localised = space.latestValue(LocalisedPose.KEY);
+        if (waiting != null && localised.isPresent() && isResultOf(localised.get(), waiting)) {
+            LaserRangeScanData scan = waiting;
+            waiting = null;
+            process(scan, localised.get().mapToOdom());
+        }
         Optional<Post<LaserRangeScanData>> latest = space.latest(scanKey);
         if (latest.isEmpty() || latest.get().sequence() == lastSequence) {
             return;
         }
         lastSequence = latest.get().sequence();
         LaserRangeScanData scan = latest.get().value();
+        if (waiting != null) {
+            LaserRangeScanData late = waiting;
+            waiting = null;
+            process(late, null);
+        }
+        if (localised.isEmpty()) {
+            process(scan, null);
+        } else if (isResultOf(localised.get(), scan)) {
+            process(scan, localised.get().mapToOdom());
+        } else {
+            waiting = scan;
+        }
+    }
+
+    /** Whether a localiser's result is of this scan: its counter and its reference time (the middle beam). */
+    private static boolean isResultOf(LocalisedPose result, LaserRangeScanData scan) {
+        return result.scanCounter() == scan.scanCounter() && result.timeNanos() == scan.middleTimeNanos();
+    }
+
+    /** Detects and posts; {@code correction} is the localiser's for this scan, null for the newest there is. */
+    private void process(LaserRangeScanData scan, Pose2D correction) {
         PoseHistory poses = PoseHistory.of(space);
+        if (correction != null) {
+            poses = poses.withCorrection(correction);
+        }
         Pose2D mount = mountOverride != null ? mountOverride : scan.mount().orElse(DEFAULT_MOUNT);
         long reference = scan.middleTimeNanos();
         boolean placed = poses.odometryAt(reference, poseMaxGapNanos, referencePose);

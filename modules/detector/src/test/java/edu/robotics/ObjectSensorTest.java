@@ -290,18 +290,29 @@ class ObjectSensorTest {
         assertThat(vectors().vectors().get(0).xM()).isCloseTo(2.5, within(1e-3));
     }
 
+    /** What a localiser posts for a scan: the odometry at its middle beam, corrected. */
+    private static LocalisedPose localised(LaserRangeScanData scan, Pose2D odometry, Pose2D correction) {
+        return new LocalisedPose(scan.middleTimeNanos(), scan.scanCounter(), correction.compose(odometry), odometry,
+                correction, LocalisedPose.Covariance.ZERO, LocalisedPose.Quality.MATCHED, 1, 100);
+    }
+
     @Test
-    void withALocaliserTheCylinderIsPlacedInTheMap() throws Exception {
+    void withALocaliserTheCylinderIsPlacedInTheMapWithTheCorrectionOfItsOwnScan() throws Exception {
         start();
         Pose2D odometry = new Pose2D(1000, 0, 0);
-        Pose2D correction = new Pose2D(0, 500, Math.PI / 2);
         sys.post(Pose2D.ROBOT_POSE, odometry);
-        sys.post(LocalisedPose.KEY, new LocalisedPose(sys.clock().nanos(), 0, correction.compose(odometry), odometry,
-                correction, LocalisedPose.Covariance.ZERO, LocalisedPose.Quality.MATCHED, 1, 100));
+        LaserRangeScanData earlier = scan(0, new Shape.Circle(2, 0, 0.15));
+        sys.post(LocalisedPose.KEY, localised(earlier, odometry, new Pose2D(0, 0, 0.3)));
+        LaserRangeScanData s = scan(1, new Shape.Circle(2, 0, 0.15));
+        sys.post(LaserRangeScanData.KEY, s);
+        // it waits for the localiser's result of this scan rather than place it with the previous one's
+        assertThat(sys.latest(MapVectors.KEY)).isEmpty();
 
-        sys.post(LaserRangeScanData.KEY, scan(1, new Shape.Circle(2, 0, 0.15)));
+        Pose2D correction = new Pose2D(0, 500, Math.PI / 2);
+        sys.post(LocalisedPose.KEY, localised(s, odometry, correction));
 
         MapVectors v = vectors();
+        assertThat(v.scanCounter()).isEqualTo(1);
         MapVector o = v.vectors().get(0);
         // odometry: the cylinder at (3.16, 0); the map turns that a quarter and shifts it 0.5 m north
         assertThat(o.frameId()).isEqualTo("map");
@@ -309,6 +320,35 @@ class ObjectSensorTest {
         assertThat(o.xM()).isCloseTo(0, within(1e-3));
         assertThat(o.yM()).isCloseTo(3.66, within(1e-3));
         assertThat(v.robotPose().yMm()).isCloseTo(1500, within(1e-6));
+    }
+
+    @Test
+    void aScanTheLocaliserGivesNothingForIsPlacedWithTheNewestCorrectionWhenTheNextScanComes() throws Exception {
+        start();
+        Pose2D odometry = new Pose2D(1000, 0, 0);
+        sys.post(Pose2D.ROBOT_POSE, odometry);
+        Pose2D correction = new Pose2D(0, 500, Math.PI / 2);
+        sys.post(LocalisedPose.KEY, localised(scan(0, new Shape.Circle(2, 0, 0.15)), odometry, correction));
+        sys.post(LaserRangeScanData.KEY, scan(1, new Shape.Circle(2, 0, 0.15)));
+
+        sys.post(LaserRangeScanData.KEY, scan(2, new Shape.Circle(2, 0, 0.15)));
+
+        MapVectors v = vectors();
+        assertThat(v.scanCounter()).isEqualTo(1);
+        assertThat(v.vectors().get(0).frameId()).isEqualTo("map");
+        assertThat(v.vectors().get(0).yM()).isCloseTo(3.66, within(1e-3));
+    }
+
+    @Test
+    void withoutALocaliserEveryScanIsPlacedWhenItComes() throws Exception {
+        start();
+        sys.post(Pose2D.ROBOT_POSE, new Pose2D(1000, 0, 0));
+
+        sys.post(LaserRangeScanData.KEY, scan(1, new Shape.Circle(2, 0, 0.15)));
+
+        MapVectors v = vectors();
+        assertThat(v.scanCounter()).isEqualTo(1);
+        assertThat(v.vectors().get(0).frameId()).isEqualTo("world");
     }
 
     @Test

@@ -113,6 +113,18 @@ public final class PoseHistory {
     }
 
     /**
+     * The same odometry with another {@code map -> odom} correction: the one a localiser made of a given
+     * scan, for placing that scan. The newest correction in the space can be a scan older or newer, and
+     * while the odometry errs fast (a turn blocked by an obstacle: the wheels slip, the odometry turns,
+     * the robot does not) a correction one scan old is degrees off.
+     *
+     * @param correction {@code map -> odom}, or null: the odometry's own frame
+     */
+    public PoseHistory withCorrection(Pose2D correction) {
+        return new PoseHistory(times, xs, ys, headings, n, correction);
+    }
+
+    /**
      * The best pose of the robot now, for driving: the newest odometry sample, in the map frame when a
      * localiser runs. Reads only the newest posts (cheap enough for every control cycle).
      */
