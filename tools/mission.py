@@ -5,8 +5,9 @@
 (``python -m sim ... --truth TRUTH.jsonl``), places the landmarks the robot posted in the world
 frame (odometry starts at the robot's true start pose), matches them to the world's IED cylinders
 and prints: a header naming the world (its name and file), one line per IED, the false
-landmarks, how far the robot's odometry had drifted from the truth by the end (with the
-emulator's odometry model), and last the summary line
+landmarks, with a localiser in the run how far its corrected pose was from the truth, how far
+the robot's odometry had drifted from the truth by the end (with the emulator's odometry model),
+and last the summary line
 
     visited N of M targets; F false landmarks; median landmark error E cm
 
@@ -21,9 +22,10 @@ import argparse
 import json
 import math
 import sys
+from collections import Counter
 from pathlib import Path
 
-from . import recording
+from . import foxglove, recording
 
 MATCH_RADIUS_M = 0.5
 
@@ -124,6 +126,26 @@ def odometry_line(world_rec: dict, truth_states: list[dict], run: recording.Run,
             f"{math.degrees(turn):.1f} deg from the truth{restarts}")
 
 
+def localiser_line(truth_states: list[dict], run: recording.Run, start: dict, robot: str) -> str | None:
+    """How far the localiser's corrected pose (``localiser/pose``, map frame: it starts where the odometry
+    did) was from the truth the last time the robot stood still, and how its scans matched; None
+    without a localiser in the recording."""
+    if not run.localised or not truth_states:
+        return None
+    poses = [(t, foxglove.Pose(r["map_pose"]["x_mm"], r["map_pose"]["y_mm"], r["map_pose"]["heading_rad"]))
+             for t, r in run.localised]
+    _, pose, true = _last_pose_at_rest(poses, truth_states, robot)
+    if true is None:
+        return None
+    x, y = odometry_to_world(start, pose.x_mm / 1000, pose.y_mm / 1000)
+    off = math.hypot(x - true["x"], y - true["y"])
+    turn = math.remainder(pose.heading + start["theta"] - true["theta"], 2 * math.pi)
+    counts = Counter(r.get("quality", "?") for _, r in run.localised)
+    how = ", ".join(f"{counts[q]} {q.lower()}" for q in ("MATCHED", "DEGENERATE", "LOST") if counts[q])
+    return (f"  localiser ({len(run.localised)} scans: {how}): its pose the last time the robot stood still was"
+            f" {off * 100:.1f} cm and {math.degrees(turn):.1f} deg from the truth")
+
+
 def odometry_to_world(start: dict, x: float, y: float) -> tuple[float, float]:
     """Odometry starts at (0, 0, 0) where the robot really starts: rotate and shift by the start pose."""
     c, s = math.cos(start["theta"]), math.sin(start["theta"])
@@ -164,7 +186,11 @@ def report(recording_path: Path, truth_path: Path, tag: str = "ied", robot: str 
                      f" visited, landmark {lid} {d * 100:.1f} cm off, diameter {2 * r * 100:.0f} cm")
     for lid, (x, y, r) in unmatched.items():
         lines.append(f"  false landmark {lid} at ({x:.2f}, {y:.2f}), diameter {2 * r * 100:.0f} cm")
-    odometry = odometry_line(world_rec, states(truth_path), run, start, robot_name)
+    truth_states = states(truth_path)
+    localiser = localiser_line(truth_states, run, start, robot_name)
+    if localiser:
+        lines.append(localiser)
+    odometry = odometry_line(world_rec, truth_states, run, start, robot_name)
     if odometry:
         lines.append(odometry)
     errors.sort()

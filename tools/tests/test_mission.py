@@ -112,6 +112,29 @@ def test_the_odometry_line_compares_the_robots_last_recorded_pose_with_the_truth
     assert lines[-2].endswith("; the base session restarted 2 times")
 
 
+def test_with_a_localiser_the_report_says_how_far_its_corrected_pose_was_from_the_truth(tmp_path):
+    start = {"x": 1.0, "y": 1.0, "theta": math.pi / 2}
+    rest = {"v": 0.0, "w": 0.0}
+    states = [{"type": "state", "t": 1.0, "wall_time": 1000.0, "travelled": 1.0, "velocity": rest,
+               "pose": {"x": 1.0, "y": 2.0, "theta": math.pi / 2}}]
+    write_truth(tmp_path / "truth.jsonl", start, states=states)
+    write_landmarks(tmp_path / "run.mcap", [], poses=[(1000.0, 1.5, 0.0, 0.0)])
+    # the odometry believes 1.5 m ahead; the localiser 1.03 m ahead and 2 deg left; one scan was lost
+    with RecordingWriter(tmp_path / "loc.mcap") as w:
+        ns = int(1000.0 * 1e9)
+        w.transform("robot/pose", ns, Transform(ns, "odom", "base_link", Pose(1500, 0, 0)))
+        ch = w.channel("localiser/pose", "LocalisedPose", {"type": "object"})
+        for i, quality in enumerate(["INITIALISING", "LOST", "MATCHED"]):
+            rec = {"map_pose": {"x_mm": 1030.0, "y_mm": 0.0, "heading_rad": math.radians(2)}, "quality": quality}
+            w.write(ch, ns - 2 + i, json.dumps(rec).encode())
+    lines, _ = mission.report(tmp_path / "loc.mcap", tmp_path / "truth.jsonl")
+    assert lines[-3] == ("  localiser (3 scans: 1 matched, 1 lost): its pose the last time the robot stood still was"
+                         " 3.0 cm and 2.0 deg from the truth")
+    assert "was 50 cm and 0.0 deg from the truth" in lines[-2]      # the odometry line is still there
+    plain, _ = mission.report(tmp_path / "run.mcap", tmp_path / "truth.jsonl")
+    assert not any("localiser" in line for line in plain)
+
+
 def test_with_several_robots_the_report_uses_the_named_robots_start_and_end(tmp_path):
     a = {"x": 1.0, "y": 1.0, "theta": 0.0}
     b = {"x": 5.0, "y": 5.0, "theta": math.pi / 2}
