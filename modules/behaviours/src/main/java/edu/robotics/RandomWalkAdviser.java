@@ -41,6 +41,8 @@ public final class RandomWalkAdviser implements IAdviser {
     private Task forwardLeg;
     private Task escape;
     private long lastBumpNanos = Long.MIN_VALUE;
+    /** The key that must have been posted before it moves (null: none); cleared once it has. */
+    private String waitFor;
 
     @Override
     public void declareParameters(ParameterDeclarations p) {
@@ -54,6 +56,8 @@ public final class RandomWalkAdviser implements IAdviser {
         p.integer("escape_priority", 100, -1000, 1000, "priority of backing away after a bumper press (high: it"
                 + " interrupts any task that drove into something)");
         p.optionalInteger("seed", Long.MIN_VALUE, Long.MAX_VALUE, "random seed, for repeatable runs");
+        p.string("wait_for", null, "a space key (e.g. localiser/pose): stand still until something has been posted"
+                + " there (default: start at once)");
     }
 
     @Override
@@ -72,6 +76,7 @@ public final class RandomWalkAdviser implements IAdviser {
         freshness = p.real("sensor_max_age_s") * 1e9;
         priority = (int) p.integer("priority");
         escapePriority = (int) p.integer("escape_priority");
+        waitFor = p.optionalString("wait_for").filter(k -> !k.isBlank()).orElse(null);
         random = p.optionalInteger("seed").isPresent() ? new Random(p.optionalInteger("seed").getAsLong()) : new Random();
     }
 
@@ -96,6 +101,15 @@ public final class RandomWalkAdviser implements IAdviser {
             forwardLeg = null;
             context.logger().info("bumper pressed (front {}, rear {}): backing up", b.front(), b.rear());
             return Plan.of(escapePriority, escape);
+        }
+        if (waitFor != null) {
+            // a localiser's map starts where the robot is at its first scan: moving before it would put the
+            // odometry's error of that motion (5 % of a turn) into the map frame for the whole run
+            if (ctx.space().latestWithPrefix(waitFor).stream().noneMatch(p -> p.key().name().equals(waitFor))) {
+                return Plan.none();
+            }
+            context.logger().info("{} posted: starting to wander", waitFor);
+            waitFor = null;
         }
         List<Task> mine = ctx.activeTasks();
         if (!mine.isEmpty()) {

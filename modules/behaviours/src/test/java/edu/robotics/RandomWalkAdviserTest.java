@@ -2,6 +2,7 @@ package edu.robotics;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import edu.robotics.framework.Key;
 import edu.robotics.framework.Resource;
 import edu.robotics.framework.data.BumperState;
 import edu.robotics.framework.data.SonarReadings;
@@ -56,6 +57,21 @@ class RandomWalkAdviserTest {
             assertThat(turning).as("turn commands").isGreaterThan(50);
             // a new leg follows each one: the drive is commanded in nearly every control cycle
             assertThat(drive.commands.size()).isGreaterThan(550);
+        }
+    }
+
+    @Test
+    void withWaitForItStandsStillUntilTheKeyIsPostedThenWanders() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = TestSystem.builder().adviser(new RandomWalkAdviser())
+                .parameter("RandomWalkAdviser.seed", "5").parameter("RandomWalkAdviser.wait_for", "localiser/pose")
+                .actuator(Resource.DRIVE, DriveActuator.class, drive).build()) {
+            sys.advance(Duration.ofSeconds(5));
+            assertThat(drive.commands).allSatisfy(c -> assertThat(c).containsExactly(0, 0));
+
+            sys.post(Key.of("localiser/pose", String.class), "placed");
+            sys.advance(Duration.ofSeconds(5));
+            assertThat(drive.commands).anySatisfy(c -> assertThat(c[0] != 0 || c[1] != 0).isTrue());
         }
     }
 
