@@ -115,7 +115,7 @@ def run_figure(run: recording.Run, every: int = 10, title: str = ""):
     localised = bool(run.localised)
     if every > 0 and (run.poses or localised):
         for k, (t, scan) in enumerate(run.scans[::every]):
-            pose = run.localised_pose(t) if localised else None
+            pose = run.localised_pose(t, scan.scan_counter) if localised else None
             if pose is None:
                 if localised:
                     continue

@@ -110,19 +110,40 @@ class Run:
     # the localiser's last map (``localiser/map``, foxglove.Grid): origin x, y (m), cell (m), rows of int8
     grid: tuple[float, float, float, list[list[int]]] | None = None
 
-    def localised_pose(self, log_time: int) -> foxglove.Pose | None:
-        """The corrected pose the localiser made of the scan logged at ``log_time``: its first result
-        logged at or after it (the localiser posts right after each scan); None without a localiser."""
+    def localised_pose(self, log_time: int, scan_counter: int | None = None) -> foxglove.Pose | None:
+        """The corrected pose the localiser made of the scan logged at ``log_time``: its result for the scan
+        with this counter logged at or after it (a localiser that falls behind logs its result of one scan
+        after the next scan; None if it has none), or, for records without counters, its first result
+        logged at or after it; None without a localiser."""
+        if scan_counter is not None and self._by_counter():
+            # the records name their scans: a scan the localiser skipped (or lost) has no pose of its own, and
+            # another scan's would draw it degrees off in a turn
+            mine = self._by_counter().get(scan_counter, [])
+            i = bisect.bisect_left([t for t, _ in mine], log_time)
+            return _map_pose(mine[i][1]) if i < len(mine) else None
         i = bisect.bisect_left(self._localised_times(), log_time)
         if i == len(self.localised):
             return None
-        p = self.localised[i][1]["map_pose"]
-        return foxglove.Pose(p["x_mm"], p["y_mm"], p["heading_rad"])
+        return _map_pose(self.localised[i][1])
 
     def _localised_times(self) -> list[int]:
         if getattr(self, "_times", None) is None or len(self._times) != len(self.localised):
             self._times = [t for t, _ in self.localised]
         return self._times
+
+    def _by_counter(self) -> dict[int, list[tuple[int, dict]]]:
+        if getattr(self, "_counters", None) is None or self._counted != len(self.localised):
+            self._counters = {}
+            for t, rec in self.localised:
+                if "scan_counter" in rec:
+                    self._counters.setdefault(int(rec["scan_counter"]), []).append((t, rec))
+            self._counted = len(self.localised)
+        return self._counters
+
+
+def _map_pose(rec: dict) -> foxglove.Pose:
+    p = rec["map_pose"]
+    return foxglove.Pose(p["x_mm"], p["y_mm"], p["heading_rad"])
 
 
 class _Decoders:

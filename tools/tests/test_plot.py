@@ -77,3 +77,19 @@ def test_plot_commands_write_pngs_and_reject_a_bad_index(carmen_log, tmp_path):
     r = subprocess.run([sys.executable, "-m", "tools", "plot", "scan", str(mcap), str(tmp_path / "x.png"),
                         "--index", "9"], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert r.returncode == 1 and "outside 0..4" in r.stderr
+
+
+def test_with_a_localiser_each_scan_is_placed_with_the_result_of_that_scan():
+    run = recording.Run()
+
+    def rec(counter, x_mm):
+        return {"scan_counter": counter, "map_pose": {"x_mm": x_mm, "y_mm": 0.0, "heading_rad": 0.0}}
+    # the localiser fell behind: its result of scan 1 is logged after scan 2 arrived (at 250), before its own
+    run.localised = [(150, rec(0, 0.0)), (260, rec(1, 100.0)), (280, rec(2, 200.0))]
+    assert run.localised_pose(250, 2).x_mm == 200.0
+    assert run.localised_pose(120, 0).x_mm == 0.0
+    # a scan the localiser skipped has no pose of its own
+    assert run.localised_pose(250, 7) is None
+    # without a counter: the first result logged at or after the scan
+    assert run.localised_pose(250).x_mm == 100.0
+    assert run.localised_pose(300) is None
