@@ -2,6 +2,7 @@ package edu.robotics;
 
 import edu.robotics.approach.ApproachCorridor;
 import edu.robotics.approach.ApproachPoint;
+import edu.robotics.approach.CloseLook;
 import edu.robotics.approach.ObjectTracker;
 import edu.robotics.approach.TrackedObject;
 import edu.robotics.framework.AdviserContext;
@@ -40,7 +41,9 @@ import org.slf4j.Logger;
  * in an area the robot has not visited (no {@link MapLandmark} within {@code visit_radius_m}) emits
  * a composition of built-in tasks: drive to a point {@code standoff_m} before the object's surface
  * on the line from the robot ({@link DriveToPointTask}), then post a {@code MapLandmark} under
- * {@code landmarks/<id>} marking it visited.
+ * {@code landmarks/<id>} marking it visited. With {@code close_look_s}, the landmark is posted only if the
+ * object is detected again from the approach point within that time ({@link CloseLook}); if not, the
+ * object is given up unmarked (from afar a box corner can fit a circle; up close it does not).
  *
  * <p>Objects are tracked in the robot's fixed frame (the odometry's {@code world}, or the {@code map} when a
  * localiser corrects the odometry, see {@link PoseHistory}) and chased only once confirmed (detected in
@@ -55,6 +58,8 @@ public final class ObjectAdvisor implements IAdviser {
 
     private Logger log;
     private ObjectTracker tracker;
+    private double gateM;
+    private long closeLookNanos;
     private double visitRadiusM;
     private double standoffMm;
     private double toleranceMm;
@@ -88,7 +93,7 @@ public final class ObjectAdvisor implements IAdviser {
     private static final long SCAN_MAX_AGE_NANOS = 1_000_000_000L;
 
     /** The approach task this adviser proposed last, and whom it is for. */
-    private record Approach(Task task, TrackedObject target, String landmarkId) {
+    private record Approach(Task task, TrackedObject target, String landmarkId, CloseLook look) {
     }
 
     /** Cheap: everything is set up in {@link #configure}. */
@@ -102,6 +107,8 @@ public final class ObjectAdvisor implements IAdviser {
         // 0.6 m: a P3AT's corners sweep a 0.40 m radius when it turns in place, so it can still turn away
         p.real("standoff_m", 0.6, 0, 10, "gap left between the robot's centre and the object's surface, metres");
         p.realAbove("gate_m", 0.3, 0, 10, "largest distance between detections of the same object, metres");
+        p.real("close_look_s", 0, 0, 60, "on arrival, wait up to this long for a detection of the object before marking"
+                + " it; none: not marked, given up (a box corner that fitted a circle from afar), s; 0: mark at once");
         p.integer("confirm_hits", 3, 1, 30, "detections needed within the confirmation window before approaching");
         p.integer("confirm_window", 5, 1, 30, "confirmation window, scans");
         p.integer("max_attempts", 3, 1, 1000, "approaches to one object before giving up on it");
@@ -129,6 +136,8 @@ public final class ObjectAdvisor implements IAdviser {
                     + p.origin("confirm_window") + ")");
         }
         tracker = new ObjectTracker(p.real("gate_m"), hits, window);
+        gateM = p.real("gate_m");
+        closeLookNanos = Math.round(p.real("close_look_s") * 1e9);
         visitRadiusM = p.real("visit_radius_m");
         standoffMm = p.real("standoff_m") * 1000;
         toleranceMm = p.real("arrival_tolerance_mm");
@@ -299,8 +308,10 @@ public final class ObjectAdvisor implements IAdviser {
         double x = target.xM();
         double y = target.yM();
         double r = target.radiusM();
+        CloseLook look = closeLookNanos > 0 ? new CloseLook(MapLandmark.key(id),
+                t -> new MapLandmark(id, x, y, r, "cylinder", t), x, y, gateM, closeLookNanos) : null;
         Function<TaskContext, MapLandmark> visit = ctx -> new MapLandmark(id, x, y, r, "cylinder", ctx.nowNanos());
-        Task mark = PostTask.computed(MapLandmark.key(id), visit);
+        Task mark = look != null ? look : PostTask.computed(MapLandmark.key(id), visit);
         ApproachPoint point = ApproachPoint.of(robot.xMm(), robot.yMm(), x * 1000, y * 1000, r * 1000, standoffMm,
                 toleranceMm);
         Task task = point == null ? mark
@@ -308,7 +319,7 @@ public final class ObjectAdvisor implements IAdviser {
         log.info(String.format(Locale.ROOT, "approaching %s (%s) %s", id, target,
                 point == null ? "from where the robot stands"
                         : String.format(Locale.ROOT, "via (%.0f, %.0f) mm", point.xMm(), point.yMm())));
-        return new Approach(task, target, id);
+        return new Approach(task, target, id, look);
     }
 
     /** A landmark id not used in the space yet: {@code object-<n>}. */
@@ -322,6 +333,13 @@ public final class ObjectAdvisor implements IAdviser {
 
     private void finish(Approach done, TaskState state, long now) {
         Attempts a = attempts.get(done.target().id());
+        if (state == TaskState.FINISHED && done.look() != null && !Boolean.TRUE.equals(done.look().seen())) {
+            a.abandoned = true;
+            log.warn("{} at ({}, {}) m was not detected from the approach point within {} s: not a cylinder seen up"
+                    + " close, not marked, given up", done.landmarkId(), fmt(done.target().xM()),
+                    fmt(done.target().yM()), fmt(closeLookNanos / 1e9));
+            return;
+        }
         if (state == TaskState.FINISHED) {
             a.visited = true;
             log.info("visited {} at ({}, {}) m", done.landmarkId(), fmt(done.target().xM()), fmt(done.target().yM()));

@@ -229,6 +229,43 @@ class ObjectAdvisorTest {
     }
 
     @Test
+    void withACloseLookTheObjectIsMarkedOnlyWhenDetectedAgainFromTheApproachPoint() throws Exception {
+        start("ObjectAdvisor.close_look_s", "1.5");
+        for (int i = 0; i < 3; i++) {
+            scan(3, 0);
+        }
+        // drive until it has arrived (stopped at the approach point)
+        for (int i = 0; i < 300 && !(base.x > 2000 && base.v == 0 && base.w == 0); i++) {
+            step();
+        }
+        step();
+        // arrived, but nothing seen since: looking still... then a detection from up close
+        assertThat(landmark("object-1")).isEmpty();
+        scan(3.01, 0);
+        steps(3);
+
+        assertThat(landmark("object-1")).hasValueSatisfying(m -> assertThat(m.xM()).isCloseTo(3, within(1e-9)));
+    }
+
+    @Test
+    void withACloseLookAnObjectNotDetectedFromTheApproachPointIsGivenUpUnmarked() throws Exception {
+        start("ObjectAdvisor.close_look_s", "1");
+        for (int i = 0; i < 3; i++) {
+            scan(3, 0);
+        }
+        steps(300);
+
+        assertThat(landmark("object-1")).isEmpty();
+        // given up: not approached again, though it is still confirmed
+        long committed = events("COMMITTED");
+        for (int i = 0; i < 3; i++) {
+            scan(3, 0);
+        }
+        steps(100);
+        assertThat(events("COMMITTED")).isEqualTo(committed);
+    }
+
+    @Test
     void approachIsProposedOnceWhileItRuns() throws Exception {
         start();
         for (int i = 0; i < 3; i++) {
