@@ -69,6 +69,10 @@
       <artifactId>robot-replay</artifactId>
     </dependency>
     <dependency>
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-live</artifactId>
+    </dependency>
+    <dependency>
       <!-- robot.jar bench -->
       <groupId>edu.robotics</groupId>
       <artifactId>robot-bench</artifactId>
@@ -92,6 +96,13 @@
       <artifactId>logback-classic</artifactId>
     </dependency>
 
+    <dependency>
+      <!-- fixtures of the command tests: hostile plugin jars (ZipBombs) -->
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-framework-runtime</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <!-- fixtures of the command tests: vectors, fake devices, synthetic scans -->
       <groupId>edu.robotics</groupId>

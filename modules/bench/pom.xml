@@ -47,6 +47,11 @@
       <artifactId>robot-detector</artifactId>
     </dependency>
     <dependency>
+      <!-- the latency benchmarks run the wanderer's reflexes -->
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-behaviours</artifactId>
+    </dependency>
+    <dependency>
       <groupId>edu.robotics</groupId>
       <artifactId>robot-localiser</artifactId>
     </dependency>
@@ -63,9 +68,18 @@
       <artifactId>robot-replay</artifactId>
     </dependency>
     <dependency>
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-live</artifactId>
+    </dependency>
+    <dependency>
       <!-- the bench subcommand -->
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
+    </dependency>
+    <dependency>
+      <!-- the latency benchmarks hold a pseudo-terminal's master side in-process (posix_openpt) -->
+      <groupId>net.java.dev.jna</groupId>
+      <artifactId>jna</artifactId>
     </dependency>
     <dependency>
       <groupId>org.openjdk.jmh</groupId>

@@ -127,7 +127,7 @@ class InjectionClientCommandsTest {
     void modulesPrintsATableOfTheRunningSystem() {
         assertThat(run("modules", "--to", to, "--token-file", tokenFile.toString())).as(stderr).isZero();
         List<String> lines = stdout.lines().toList();
-        assertThat(lines.get(0)).startsWith("NAME").contains("TYPE", "STATE", "RATE_HZ", "FAILURES", "ORIGIN");
+        assertThat(lines.get(0)).startsWith("NAME").contains("TYPE", "STATE", "RATE_HZ", "CPU_%", "FAILURES", "ORIGIN");
         assertThat(lines).anyMatch(l -> l.startsWith("DCS ") && l.contains("ICollaborationSpace") && l.contains("ACTIVE"));
         assertThat(lines).anyMatch(l -> l.startsWith("DfltArbiter ") && l.contains("IArbiter"));
     }
@@ -171,6 +171,14 @@ class InjectionClientCommandsTest {
         assertThat(run("inject", "--to", to, "--token-file", tokenFile.toString(), "--type", "IAdviser",
                 "--class", "x.y.MyAdviser", jar.toString())).isEqualTo(1);
         assertThat(stderr).contains("the jar has no class x.y.MyAdviser");
+    }
+
+    @Test
+    void thePapersIAdvisorSpellingIsSentAndTakenForIAdviser() {
+        // accepted by the command and by the server, which then looks for the class (not in this jar)
+        assertThat(run("inject", "--to", to, "--token-file", tokenFile.toString(), "--type", "IAdvisor",
+                "--class", "x.y.MyAdviser", jar.toString())).isEqualTo(1);
+        assertThat(stderr).contains("the jar has no class x.y.MyAdviser").doesNotContain("unknown module type");
     }
 
     @Test

@@ -35,8 +35,10 @@ import picocli.CommandLine.Spec;
         description = "Runs a robot control system defined by a configuration file (Type=ClassName lines and"
                 + " name.key=value parameters). Stop it with Ctrl-C or SIGTERM: motors stop first.",
         exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success (or valid configuration with --check)", "1:start-up or run-time failure",
-                "2:invalid configuration or command line"})
+        exitCodeList = {"0:success (or valid configuration with --check), also after --duration",
+                "1:start-up or run-time failure (also: stopped after an internal error, motors first)",
+                "2:invalid configuration or command line",
+                "130:stopped by SIGINT (Ctrl-C), 143:stopped by SIGTERM (128 + the signal, the JVM's convention)"})
 public final class RunCommand implements Callable<Integer> {
 
     @Spec
@@ -76,6 +78,12 @@ public final class RunCommand implements Callable<Integer> {
                     + " anywhere, a tenth smaller, exact reading states, but invalid readings are drawn at the sensor)"
                     + " (default: ${DEFAULT-VALUE})")
     String recordEncoding;
+
+    @Option(names = "--live", paramLabel = "PORT",
+            description = "serve the running robot to Foxglove or Lichtblick (Foxglove WebSocket protocol) on this"
+                    + " port, 0 for any free one; overrides live.port=. Changes (services, parameters) need the"
+                    + " injection token (injection.token_file). See docs/live.md")
+    Integer live;
 
     @Option(names = "--log-level", paramLabel = "LEVEL",
             description = "log level: ERROR, WARN, INFO, DEBUG or TRACE (default: INFO, from logback.xml)")
@@ -140,6 +148,11 @@ public final class RunCommand implements Callable<Integer> {
         // a localiser in the system: the recording's frames are map -> odom -> base_link (REP 105)
         channels = channels.withLocalised(plan.modules().stream()
                 .anyMatch(m -> m.instance() instanceof edu.robotics.framework.pose.Localiser));
+        if (live != null && (live < 0 || live > 65535)) {
+            err.println("robot: --live " + live + ": expected a port in [0, 65535]");
+            err.flush();
+            return 2;
+        }
         RobotSystem system = new RobotSystem(plan, new ThreadScheduler());
         system.installShutdownHook();
         RecorderShutdown recorder = null;
@@ -163,11 +176,33 @@ public final class RunCommand implements Callable<Integer> {
             }
             LoggerFactory.getLogger("robot.recorder").info("recording every post to {}", record);
         }
+        LiveView liveView;
+        try {
+            // before the modules start: a port in use stops the run before anything moved
+            liveView = LiveView.open(plan, system, channels, live, config.getFileName().toString()).orElse(null);
+        } catch (IOException e) {
+            err.println("robot: live server: " + e.getMessage());
+            err.flush();
+            if (recorder != null) {
+                recorder.run();
+                recorder.removeHook();
+            }
+            system.stop();
+            return 1;
+        }
+        if (liveView != null) {
+            out.println("robot: live view at " + liveView.url() + " (Foxglove or Lichtblick: Open connection ->"
+                    + " Foxglove WebSocket)" + (liveView.acceptsChanges() ? "" : "; changes are off (no injection token)"));
+            out.flush();
+        }
         try {
             system.start();
         } catch (StartupException e) {
             err.println("robot: " + e.getMessage());
             err.flush();
+            if (liveView != null) {
+                liveView.close();
+            }
             if (recorder != null) {
                 recorder.run();
                 recorder.removeHook();
@@ -181,12 +216,22 @@ public final class RunCommand implements Callable<Integer> {
         } else {
             system.awaitStop(Duration.ofDays(36500));
         }
+        if (liveView != null) {
+            system.stop();
+            liveView.close();
+        }
         if (recorder != null) {
             recorder.run();
             recorder.removeHook();
             if (recorder.failed) {
                 return 1;
             }
+        }
+        if (system.frameworkFailure().isPresent()) {
+            err.println("robot: stopped after an internal error (" + system.frameworkFailure().get() + "); the motors"
+                    + " were stopped first");
+            err.flush();
+            return 1;
         }
         return 0;
     }

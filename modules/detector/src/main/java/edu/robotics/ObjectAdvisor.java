@@ -64,6 +64,7 @@ public final class ObjectAdvisor implements IAdviser {
     private double standoffMm;
     private double toleranceMm;
     private double speedMmS;
+    private Parameters parameters;
     private int priority;
     private Duration timeout;
     private int maxAttempts;
@@ -114,7 +115,7 @@ public final class ObjectAdvisor implements IAdviser {
         p.integer("max_attempts", 3, 1, 1000, "approaches to one object before giving up on it");
         p.realAbove("retry_delay_s", 5, 0, 86_400, "wait after a failed approach before trying again, s");
         p.integer("priority", 20, -1_000_000, 1_000_000, "priority of the approach task (higher wins the drive)");
-        p.realAbove("speed_mm_s", 300, 0, 5000, "cruise speed of the approach, mm/s");
+        p.realAbove("speed_mm_s", 300, 0, 5000, "cruise speed of the approach, mm/s").live();
         p.realAbove("arrival_tolerance_mm", 100, 0, 10_000, "how close to the approach point counts as arrived, mm");
         p.realAbove("timeout_s", 60, 0, 86_400, "longest one approach may take, s");
         p.bool("check_corridor", true, "approach only when the latest laser scan shows the straight way to the"
@@ -123,6 +124,12 @@ public final class ObjectAdvisor implements IAdviser {
         p.real("laser_x_mm", 160, -10_000, 10_000, "deprecated: set lms200.mount or hokuyo.mount, which the scans"
                 + " carry; if set, the corridor check takes the laser this far forward of the robot centre, mm,"
                 + " facing forward");
+    }
+
+    /** speed_mm_s is live: the next approach drives at the new speed (one under way keeps its own). */
+    @Override
+    public void parametersChanged(java.util.Set<String> keys) {
+        speedMmS = parameters.real("speed_mm_s");
     }
 
     @Override
@@ -142,6 +149,7 @@ public final class ObjectAdvisor implements IAdviser {
         standoffMm = p.real("standoff_m") * 1000;
         toleranceMm = p.real("arrival_tolerance_mm");
         speedMmS = p.real("speed_mm_s");
+        parameters = p;
         priority = (int) p.integer("priority");
         timeout = Duration.ofNanos(Math.round(p.real("timeout_s") * 1e9));
         maxAttempts = (int) p.integer("max_attempts");
