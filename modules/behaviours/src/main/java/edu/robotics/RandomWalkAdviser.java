@@ -7,6 +7,7 @@ import edu.robotics.framework.ModuleContext;
 import edu.robotics.framework.ParameterDeclarations;
 import edu.robotics.framework.Parameters;
 import edu.robotics.framework.Post;
+import edu.robotics.framework.data.BaseState;
 import edu.robotics.framework.data.BumperState;
 import edu.robotics.framework.data.LaserRangeScanData;
 import edu.robotics.framework.data.SonarReadings;
@@ -41,6 +42,9 @@ public final class RandomWalkAdviser implements IAdviser {
     private Task forwardLeg;
     private Task escape;
     private long lastBumpNanos = Long.MIN_VALUE;
+    private long stallEscapeNanos;
+    /** Post time of the first of the current run of stalled base states; MIN_VALUE when not stalled. */
+    private long stalledSinceNanos = Long.MIN_VALUE;
     /** The key that must have been posted before it moves (null: none); cleared once it has. */
     private String waitFor;
 
@@ -56,6 +60,8 @@ public final class RandomWalkAdviser implements IAdviser {
         p.integer("escape_priority", 100, -1000, 1000, "priority of backing away after a bumper press (high: it"
                 + " interrupts any task that drove into something)");
         p.optionalInteger("seed", Long.MIN_VALUE, Long.MAX_VALUE, "random seed, for repeatable runs");
+        p.realAbove("stall_escape_s", 1, 0, 60, "wheels reported stalled this long (pushing against something the"
+                + " bumpers do not cover, e.g. a chair leg at the side) back up and turn away like a bumper press, s");
         p.string("wait_for", null, "a space key (e.g. localiser/pose): stand still until something has been posted"
                 + " there (default: start at once)");
     }
@@ -86,6 +92,7 @@ public final class RandomWalkAdviser implements IAdviser {
         freshness = p.real("sensor_max_age_s") * 1e9;
         priority = (int) p.integer("priority");
         escapePriority = (int) p.integer("escape_priority");
+        stallEscapeNanos = Math.round(p.real("stall_escape_s") * 1e9);
         waitFor = p.optionalString("wait_for").filter(k -> !k.isBlank()).orElse(null);
         random = p.optionalInteger("seed").isPresent() ? new Random(p.optionalInteger("seed").getAsLong()) : new Random();
     }
@@ -112,6 +119,10 @@ public final class RandomWalkAdviser implements IAdviser {
             context.logger().info("bumper pressed (front {}, rear {}): backing up", b.front(), b.rear());
             return Plan.of(escapePriority, escape);
         }
+        Plan unstall = stallEscape(ctx, now, escaping);
+        if (unstall != null) {
+            return unstall;
+        }
         if (waitFor != null) {
             // a localiser's map starts where the robot is at its first scan: moving before it would put the
             // odometry's error of that motion (5 % of a turn) into the map frame for the whole run
@@ -135,6 +146,39 @@ public final class RandomWalkAdviser implements IAdviser {
         }
         forwardLeg = new DriveForTask(speed, 0, seconds(minLeg, maxLeg));
         return Plan.of(priority, forwardLeg);
+    }
+
+    /**
+     * Backs away when the base has reported its wheels stalled for {@code stall_escape_s}: the P3AT sets its
+     * stall bits when the motors push without turning the wheels freely, which also happens against
+     * something no bumper touches (a thin leg at the side); without this the robot pushes there until a
+     * task times out. Away from the way it was going (the wheels' reported velocity), then turning.
+     */
+    private Plan stallEscape(AdviserContext ctx, long now, boolean escaping) {
+        Optional<Post<BaseState>> base = ctx.space().latest(BaseState.KEY);
+        if (escaping || base.isEmpty() || now - base.get().timeNanos() >= freshness) {
+            stalledSinceNanos = Long.MIN_VALUE;
+            return null;
+        }
+        BaseState s = base.get().value();
+        if (!s.leftStalled() && !s.rightStalled()) {
+            stalledSinceNanos = Long.MIN_VALUE;
+            return null;
+        }
+        if (stalledSinceNanos == Long.MIN_VALUE) {
+            stalledSinceNanos = base.get().timeNanos();
+        }
+        if (base.get().timeNanos() - stalledSinceNanos < stallEscapeNanos) {
+            return null;
+        }
+        stalledSinceNanos = Long.MIN_VALUE;
+        double back = s.velocityMmS() < 0 ? 150 : -150;
+        double turn = s.turnRateRadS() > 0 ? -turnRate : s.turnRateRadS() < 0 ? turnRate : randomSign() * turnRate;
+        escape = Tasks.sequence(new DriveForTask(back, 0, Duration.ofMillis(1000)),
+                new DriveForTask(0, turn, seconds(minLeg, maxLeg)));
+        forwardLeg = null;
+        context.logger().info("wheels stalled for {} s: backing up", stallEscapeNanos / 1e9);
+        return Plan.of(escapePriority, escape);
     }
 
     private double randomSign() {

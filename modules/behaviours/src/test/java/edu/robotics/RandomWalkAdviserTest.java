@@ -4,7 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import edu.robotics.framework.Key;
 import edu.robotics.framework.Resource;
+import edu.robotics.framework.data.BaseState;
 import edu.robotics.framework.data.BumperState;
+import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.SonarReadings;
 import edu.robotics.framework.motion.DriveActuator;
 import edu.robotics.framework.motion.DriveLimits;
@@ -99,6 +101,25 @@ class RandomWalkAdviserTest {
             assertThat(drive.last()[0]).isEqualTo(-150.0);
             sys.advance(Duration.ofMillis(500));
             assertThat(drive.last()[0]).isEqualTo(-150.0);
+        }
+    }
+
+    @Test
+    void wheelsStalledForASecondWithNoBumperPressedBackTheRobotUp() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = system(drive, 3)) {
+            sys.advance(Duration.ofMillis(1000));
+            // pushing forward against a chair leg at the side: the wheels slip, the base sets its stall bits
+            for (int i = 0; i < 8; i++) {
+                sys.post(BaseState.KEY, new BaseState(Pose2D.ORIGIN, 140, 0, 13, true, true, true, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+                assertThat(drive.last()[0]).as("not before a second of stall").isNotEqualTo(-150.0);
+            }
+            for (int i = 0; i < 4; i++) {
+                sys.post(BaseState.KEY, new BaseState(Pose2D.ORIGIN, 140, 0, 13, true, true, true, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+            }
+            assertThat(drive.commands).anySatisfy(c -> assertThat(c).containsExactly(-150, 0));
         }
     }
 
