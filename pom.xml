@@ -24,6 +24,7 @@
     <module>modules/detector</module>
     <module>modules/behaviours</module>
     <module>modules/space-mqtt</module>
+    <module>modules/localiser</module>
     <module>modules/recording</module>
     <module>modules/replay</module>
     <module>modules/live</module>
@@ -126,6 +127,11 @@
       <dependency>
         <groupId>edu.robotics</groupId>
         <artifactId>robot-behaviours</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>edu.robotics</groupId>
+        <artifactId>robot-localiser</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

@@ -12,6 +12,8 @@ REP 117 floats: +inf no return, -inf too close, nan error.
 
 from __future__ import annotations
 
+import base64
+import bisect
 import json
 import math
 from dataclasses import dataclass, field
@@ -105,6 +107,45 @@ class Run:
     first_time: int | None = None                                  # log time of the first message
     laser_mount: foxglove.Pose | None = None
     corrupt: int = 0
+    # the localiser's results (``localiser/pose``, JSON records): (log time, record), in order
+    localised: list[tuple[int, dict]] = field(default_factory=list)
+    # the localiser's last map (``localiser/map``, foxglove.Grid): origin x, y (m), cell (m), rows of int8
+    grid: tuple[float, float, float, list[list[int]]] | None = None
+
+    def localised_pose(self, log_time: int, scan_counter: int | None = None) -> foxglove.Pose | None:
+        """The corrected pose the localiser made of the scan logged at ``log_time``: its result for the scan
+        with this counter logged at or after it (a localiser that falls behind logs its result of one scan
+        after the next scan; None if it has none), or, for records without counters, its first result
+        logged at or after it; None without a localiser."""
+        if scan_counter is not None and self._by_counter():
+            # the records name their scans: a scan the localiser skipped (or lost) has no pose of its own, and
+            # another scan's would draw it degrees off in a turn
+            mine = self._by_counter().get(scan_counter, [])
+            i = bisect.bisect_left([t for t, _ in mine], log_time)
+            return _map_pose(mine[i][1]) if i < len(mine) else None
+        i = bisect.bisect_left(self._localised_times(), log_time)
+        if i == len(self.localised):
+            return None
+        return _map_pose(self.localised[i][1])
+
+    def _localised_times(self) -> list[int]:
+        if getattr(self, "_times", None) is None or len(self._times) != len(self.localised):
+            self._times = [t for t, _ in self.localised]
+        return self._times
+
+    def _by_counter(self) -> dict[int, list[tuple[int, dict]]]:
+        if getattr(self, "_counters", None) is None or self._counted != len(self.localised):
+            self._counters = {}
+            for t, rec in self.localised:
+                if "scan_counter" in rec:
+                    self._counters.setdefault(int(rec["scan_counter"]), []).append((t, rec))
+            self._counted = len(self.localised)
+        return self._counters
+
+
+def _map_pose(rec: dict) -> foxglove.Pose:
+    p = rec["map_pose"]
+    return foxglove.Pose(p["x_mm"], p["y_mm"], p["heading_rad"])
 
 
 class _Decoders:
@@ -228,6 +269,16 @@ def iter_scans(path: Path, topic: str | None = None) -> Iterator[tuple[int, foxg
             yield message.log_time, _decode_scan(decoders, schema, channel, message)
 
 
+def _decode_grid(m: dict) -> tuple[float, float, float, list[list[int]]]:
+    """A foxglove.Grid with one int8 field (the localiser's occupancy, 0-100 or -1): origin, cell, rows."""
+    data = base64.b64decode(m["data"])
+    cols = int(m["column_count"])
+    stride = int(m["row_stride"])
+    rows = [[b - 256 if b > 127 else b for b in data[r * stride:r * stride + cols]] for r in range(len(data) // stride)]
+    pos = m["pose"]["position"]
+    return float(pos["x"]), float(pos["y"]), float(m["cell_size"]["x"]), rows
+
+
 def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot/pose",
              objects_topic: str = "objects/vectors") -> Run:
     """Everything a top view needs. Messages that do not decode are counted in ``Run.corrupt``."""
@@ -246,6 +297,10 @@ def read_run(path: Path, scan_topic: str | None = None, pose_topic: str = "robot
                     run.laser_mount = _decode_transform(decoders, schema, channel, message).pose
                 elif channel.topic == objects_topic and name == foxglove.SCENE_UPDATE:
                     run.objects.append((message.log_time, foxglove.decode_scene_update(message.data)))
+                elif channel.topic == "localiser/pose" and channel.message_encoding == "json":
+                    run.localised.append((message.log_time, json.loads(message.data)))
+                elif channel.topic == "localiser/map" and name == "foxglove.Grid":
+                    run.grid = _decode_grid(json.loads(message.data))
                 elif channel.topic.startswith("landmarks/") and channel.message_encoding == "json":
                     m = json.loads(message.data)
                     lid = m.get("id", channel.topic)

@@ -2,9 +2,12 @@ package edu.robotics;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import edu.robotics.framework.Key;
 import edu.robotics.framework.Resource;
+import edu.robotics.framework.data.BaseState;
 import edu.robotics.framework.data.BumperState;
 import edu.robotics.framework.data.LaserRangeScanData;
+import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.SonarReadings;
 import edu.robotics.framework.motion.DriveActuator;
 import edu.robotics.framework.motion.DriveLimits;
@@ -61,6 +64,21 @@ class RandomWalkAdviserTest {
     }
 
     @Test
+    void withWaitForItStandsStillUntilTheKeyIsPostedThenWanders() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = TestSystem.builder().adviser(new RandomWalkAdviser())
+                .parameter("RandomWalkAdviser.seed", "5").parameter("RandomWalkAdviser.wait_for", "localiser/pose")
+                .actuator(Resource.DRIVE, DriveActuator.class, drive).build()) {
+            sys.advance(Duration.ofSeconds(5));
+            assertThat(drive.commands).allSatisfy(c -> assertThat(c).containsExactly(0, 0));
+
+            sys.post(Key.of("localiser/pose", String.class), "placed");
+            sys.advance(Duration.ofSeconds(5));
+            assertThat(drive.commands).anySatisfy(c -> assertThat(c[0] != 0 || c[1] != 0).isTrue());
+        }
+    }
+
+    @Test
     void theSameSeedGivesTheSameWalk() throws Exception {
         RecordingDrive a = new RecordingDrive();
         RecordingDrive b = new RecordingDrive();
@@ -84,6 +102,25 @@ class RandomWalkAdviserTest {
             assertThat(drive.last()[0]).isEqualTo(-150.0);
             sys.advance(Duration.ofMillis(500));
             assertThat(drive.last()[0]).isEqualTo(-150.0);
+        }
+    }
+
+    @Test
+    void wheelsStalledForASecondWithNoBumperPressedBackTheRobotUp() throws Exception {
+        RecordingDrive drive = new RecordingDrive();
+        try (TestSystem sys = system(drive, 3)) {
+            sys.advance(Duration.ofMillis(1000));
+            // pushing forward against a chair leg at the side: the wheels slip, the base sets its stall bits
+            for (int i = 0; i < 8; i++) {
+                sys.post(BaseState.KEY, new BaseState(Pose2D.ORIGIN, 140, 0, 13, true, true, true, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+                assertThat(drive.last()[0]).as("not before a second of stall").isNotEqualTo(-150.0);
+            }
+            for (int i = 0; i < 4; i++) {
+                sys.post(BaseState.KEY, new BaseState(Pose2D.ORIGIN, 140, 0, 13, true, true, true, sys.clock().nanos()));
+                sys.advance(Duration.ofMillis(100));
+            }
+            assertThat(drive.commands).anySatisfy(c -> assertThat(c).containsExactly(-150, 0));
         }
     }
 

@@ -2,6 +2,7 @@ package edu.robotics;
 
 import edu.robotics.approach.ApproachCorridor;
 import edu.robotics.approach.ApproachPoint;
+import edu.robotics.approach.CloseLook;
 import edu.robotics.approach.ObjectTracker;
 import edu.robotics.approach.SharedTargets;
 import edu.robotics.approach.TrackedObject;
@@ -20,6 +21,7 @@ import edu.robotics.framework.data.MapVectors;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.framework.data.TargetClaim;
 import edu.robotics.framework.fleet.Fleet;
+import edu.robotics.framework.pose.PoseHistory;
 import edu.robotics.framework.motion.DriveToPointTask;
 import edu.robotics.framework.task.Plan;
 import edu.robotics.framework.task.PostTask;
@@ -43,9 +45,12 @@ import org.slf4j.Logger;
  * in an area the robot has not visited (no {@link MapLandmark} within {@code visit_radius_m}) emits
  * a composition of built-in tasks: drive to a point {@code standoff_m} before the object's surface
  * on the line from the robot ({@link DriveToPointTask}), then post a {@code MapLandmark} under
- * {@code landmarks/<id>} marking it visited.
+ * {@code landmarks/<id>} marking it visited. With {@code close_look_s}, the landmark is posted only if the
+ * object is detected again from the approach point within that time ({@link CloseLook}); if not, the
+ * object is given up unmarked (from afar a box corner can fit a circle; up close it does not).
  *
- * <p>Objects are tracked in the world frame and chased only once confirmed (detected in
+ * <p>Objects are tracked in the robot's fixed frame (the odometry's {@code world}, or the {@code map} when a
+ * localiser corrects the odometry, see {@link PoseHistory}) and chased only once confirmed (detected in
  * {@code confirm_hits} of the last {@code confirm_window} scans within {@code gate_m}), so one noisy
  * detection does not move the robot. While its approach task is proposed or running the adviser
  * proposes nothing new. An approach that is interrupted, times out or fails is retried after
@@ -63,6 +68,8 @@ public final class ObjectAdvisor implements IAdviser {
 
     private Logger log;
     private ObjectTracker tracker;
+    private double gateM;
+    private long closeLookNanos;
     private double visitRadiusM;
     private double standoffMm;
     private double toleranceMm;
@@ -76,6 +83,8 @@ public final class ObjectAdvisor implements IAdviser {
     private SharedTargets shared;
     /** Tie-breakers of this robot's claims; seeded per run, so two robots do not draw the same sequence. */
     private final java.util.Random tickets = new java.util.Random();
+    /** The mount the deprecated laser_x_mm gives, overriding the scans'; null when it is not set. */
+    private Pose2D mountOverride;
 
     private long lastVectorsSequence = -1;
     private boolean reportedLaserFrame;
@@ -102,8 +111,12 @@ public final class ObjectAdvisor implements IAdviser {
      */
     private static final double ROBOT_CLEARANCE_M = 0.65;
 
-    /** The approach task this adviser proposed last, whom it is for, and whether it gave way to another robot. */
-    private record Approach(Task task, TrackedObject target, String landmarkId, TargetClaim claim, AtomicBoolean yielded) {
+    /**
+     * The approach task this adviser proposed last, whom it is for, whether it gave way to another
+     * robot, and the close look that marks it (null: marked on arrival).
+     */
+    private record Approach(Task task, TrackedObject target, String landmarkId, TargetClaim claim,
+                            AtomicBoolean yielded, CloseLook look) {
     }
 
     /** Cheap: everything is set up in {@link #configure}. */
@@ -117,6 +130,8 @@ public final class ObjectAdvisor implements IAdviser {
         // 0.6 m: a P3AT's corners sweep a 0.40 m radius when it turns in place, so it can still turn away
         p.real("standoff_m", 0.6, 0, 10, "gap left between the robot's centre and the object's surface, metres");
         p.realAbove("gate_m", 0.3, 0, 10, "largest distance between detections of the same object, metres");
+        p.real("close_look_s", 0, 0, 60, "on arrival, wait up to this long for a detection of the object before marking"
+                + " it; none: not marked, given up (a box corner that fitted a circle from afar), s; 0: mark at once");
         p.integer("confirm_hits", 3, 1, 30, "detections needed within the confirmation window before approaching");
         p.integer("confirm_window", 5, 1, 30, "confirmation window, scans");
         p.integer("max_attempts", 3, 1, 1000, "approaches to one object before giving up on it");
@@ -128,8 +143,9 @@ public final class ObjectAdvisor implements IAdviser {
         p.bool("check_corridor", true, "approach only when the latest laser scan shows the straight way to the"
                 + " approach point free (as wide as the robot); otherwise wait until the robot has moved");
         p.realAbove("robot_width_m", 0.505, 0, 10, "width of the robot for the corridor check, metres (P3AT: 0.505)");
-        p.real("laser_x_mm", 160, -10_000, 10_000, "laser position forward of the robot centre, mm (for the corridor"
-                + " check; as ObjectSensor.laser_x_mm)");
+        p.real("laser_x_mm", 160, -10_000, 10_000, "deprecated: set lms200.mount or hokuyo.mount, which the scans"
+                + " carry; if set, the corridor check takes the laser this far forward of the robot centre, mm,"
+                + " facing forward");
     }
 
     /** speed_mm_s is live: the next approach drives at the new speed (one under way keeps its own). */
@@ -149,6 +165,8 @@ public final class ObjectAdvisor implements IAdviser {
                     + p.origin("confirm_window") + ")");
         }
         tracker = new ObjectTracker(p.real("gate_m"), hits, window);
+        gateM = p.real("gate_m");
+        closeLookNanos = Math.round(p.real("close_look_s") * 1e9);
         visitRadiusM = p.real("visit_radius_m");
         standoffMm = p.real("standoff_m") * 1000;
         toleranceMm = p.real("arrival_tolerance_mm");
@@ -159,10 +177,11 @@ public final class ObjectAdvisor implements IAdviser {
         maxAttempts = (int) p.integer("max_attempts");
         retryDelayNanos = Math.round(p.real("retry_delay_s") * 1e9);
         corridor = p.bool("check_corridor")
-                ? new ApproachCorridor(p.real("robot_width_m") * 500 + CORRIDOR_MARGIN_MM, p.real("laser_x_mm"), 0)
+                ? new ApproachCorridor(p.real("robot_width_m") * 500 + CORRIDOR_MARGIN_MM)
                 : null;
         shared = new SharedTargets(visitRadiusM);
         log = context.logger();
+        mountOverride = LaserMountAlias.read(p, "ObjectAdvisor", log, LaserMountAlias.X);
     }
 
     @Override
@@ -187,12 +206,12 @@ public final class ObjectAdvisor implements IAdviser {
             finish(current, state, now, context.space());
             current = null;
         }
-        Pose2D robot = context.space().latestValue(Pose2D.ROBOT_POSE).orElse(null);
+        Pose2D robot = PoseHistory.current(context.space()).orElse(null);
         if (robot == null) {
             return Plan.none();
         }
         List<MapLandmark> landmarks = landmarks(context.space());
-        LaserRangeScanData scan = freshScan(context.space(), now);
+        ScanView scan = freshScan(context.space(), now);
         TrackedObject target = null;
         double best = Double.POSITIVE_INFINITY;
         for (TrackedObject t : tracker.confirmed()) {
@@ -223,17 +242,36 @@ public final class ObjectAdvisor implements IAdviser {
         return Plan.of(priority, current.task(), timeout);
     }
 
-    /** The newest laser scan if it is recent enough to judge the way ahead, else null. */
-    private LaserRangeScanData freshScan(Space view, long now) {
+    /** A scan and the laser's pose in the fixed frame when it was taken. */
+    private record ScanView(LaserRangeScanData scan, Pose2D laser) {
+    }
+
+    /**
+     * The newest laser scan if it is recent enough to judge the way ahead, with the laser's full pose at
+     * the scan's time (the robot's pose then, composed with the mount), else null.
+     */
+    private ScanView freshScan(Space view, long now) {
         if (corridor == null) {
             return null;
         }
-        return view.latest(LaserRangeScanData.KEY).filter(p -> now - p.timeNanos() <= SCAN_MAX_AGE_NANOS)
-                .map(Post::value).orElse(null);
+        LaserRangeScanData scan = view.latest(LaserRangeScanData.KEY)
+                .filter(p -> now - p.timeNanos() <= SCAN_MAX_AGE_NANOS).map(Post::value).orElse(null);
+        if (scan == null) {
+            return null;
+        }
+        Pose2D robot = PoseHistory.of(view).at(scan.middleTimeNanos(), SCAN_MAX_AGE_NANOS);
+        if (robot == null) {
+            return null;
+        }
+        Pose2D mount = mountOverride != null ? mountOverride : scan.mount().orElse(DEFAULT_MOUNT);
+        return new ScanView(scan, robot.compose(mount));
     }
 
+    /** A laser's place when neither the scan nor the deprecated parameter says: a P3AT's, 160 mm ahead. */
+    private static final Pose2D DEFAULT_MOUNT = new Pose2D(160, 0, 0);
+
     /** Whether the straight way to this object's approach point is blocked in the latest scan (logged on change). */
-    private boolean blocked(TrackedObject t, Attempts a, Pose2D robot, LaserRangeScanData scan) {
+    private boolean blocked(TrackedObject t, Attempts a, Pose2D robot, ScanView scan) {
         if (scan == null) {
             return false;
         }
@@ -242,7 +280,8 @@ public final class ObjectAdvisor implements IAdviser {
         if (point == null) {
             return false;
         }
-        double obstacle = corridor.firstObstacleMm(scan, robot, point.xMm(), point.yMm());
+        double obstacle = corridor.firstObstacleMm(scan.scan(), scan.laser(), robot.xMm(), robot.yMm(), point.xMm(),
+                point.yMm());
         boolean isBlocked = !Double.isNaN(obstacle);
         if (isBlocked && !a.blocked) {
             log.info(String.format(Locale.ROOT, "the way to object %d at (%.2f, %.2f) m is blocked %.2f m ahead;"
@@ -307,8 +346,10 @@ public final class ObjectAdvisor implements IAdviser {
         double x = target.xM();
         double y = target.yM();
         double r = target.radiusM();
+        CloseLook look = closeLookNanos > 0 ? new CloseLook(MapLandmark.key(id),
+                t -> new MapLandmark(id, x, y, r, "cylinder", t), x, y, gateM, closeLookNanos) : null;
         Function<TaskContext, MapLandmark> visit = ctx -> new MapLandmark(id, x, y, r, "cylinder", ctx.nowNanos());
-        Task mark = PostTask.computed(MapLandmark.key(id), visit);
+        Task mark = look != null ? look : PostTask.computed(MapLandmark.key(id), visit);
         ApproachPoint point = ApproachPoint.of(robot.xMm(), robot.yMm(), x * 1000, y * 1000, r * 1000, standoffMm,
                 toleranceMm);
         Task go = point == null ? mark
@@ -329,7 +370,7 @@ public final class ObjectAdvisor implements IAdviser {
         log.info(String.format(Locale.ROOT, "approaching %s (%s) %s", id, target,
                 point == null ? "from where the robot stands"
                         : String.format(Locale.ROOT, "via (%.0f, %.0f) mm", point.xMm(), point.yMm())));
-        return new Approach(task, target, id, claim, yielded);
+        return new Approach(task, target, id, claim, yielded, look);
     }
 
     /** A landmark id not used in the space yet: {@code object-<n>}. */
@@ -348,6 +389,13 @@ public final class ObjectAdvisor implements IAdviser {
         if (done.yielded().get()) {
             log.info("leaving {} at ({}, {}) m to another robot", done.landmarkId(), fmt(done.target().xM()),
                     fmt(done.target().yM()));
+            return;
+        }
+        if (state == TaskState.FINISHED && done.look() != null && !Boolean.TRUE.equals(done.look().seen())) {
+            a.abandoned = true;
+            log.warn("{} at ({}, {}) m was not detected from the approach point within {} s: not a cylinder seen up"
+                    + " close, not marked, given up", done.landmarkId(), fmt(done.target().xM()),
+                    fmt(done.target().yM()), fmt(closeLookNanos / 1e9));
             return;
         }
         if (state == TaskState.FINISHED) {

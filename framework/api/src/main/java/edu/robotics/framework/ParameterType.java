@@ -17,5 +17,7 @@ public enum ParameterType {
      * file's directory (so the file runs the same from any working directory); an absolute one is kept
      * as it is. Read with {@link Parameters#path} (or as text with {@link Parameters#string}).
      */
-    PATH
+    PATH,
+    /** A planar pose or mounting {@code X_MM,Y_MM,HEADING_DEG}: three finite numbers, comma-separated. */
+    POSE
 }

@@ -42,6 +42,8 @@ public final class BenchCommand implements Callable<Integer> {
         all.add(new HokuyoFigures());
         all.add(new ReplayFigures());
         all.add(new SharedSpaceFigures());
+        all.add(new LocaliserFigures());
+        all.add(new TurningFigures());
         all.add(new LatencyFigures());
         all.add(new LiveFigures());
         return all;

@@ -91,7 +91,10 @@ class LiveServerTest {
             assertThat(v.awaitBinary(2, b -> true).timeNanos()).isEqualTo(now);
             sys.advance(Duration.ofSeconds(3));
             long later = now + 3_000_000_000L;
-            assertThat(v.awaitBinary(2, b -> b.timeNanos() != now).timeNanos()).isEqualTo(later);
+            // time messages go out on a real-time period and may catch the manual clock between its
+            // steps while advance() runs; once it has stopped at +3 s, that is what every message says
+            JdkViewer.Binary atLater = v.awaitBinary(2, b -> b.timeNanos() >= later);
+            assertThat(atLater.timeNanos()).isEqualTo(later);
         }
     }
 

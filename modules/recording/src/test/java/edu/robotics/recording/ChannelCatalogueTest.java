@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import edu.robotics.framework.Key;
 import edu.robotics.framework.Post;
+import edu.robotics.framework.data.LocalisedPose;
 import edu.robotics.framework.data.MapLandmark;
 import edu.robotics.framework.data.Pose2D;
 import edu.robotics.mcap.schema.FoxgloveSceneUpdate;
@@ -59,6 +60,32 @@ class ChannelCatalogueTest {
         JsonNode points = entity.get("lines").get(0).get("points");
         assertThat(points).hasSize(21);
         assertThat(points.get(20).get("x").asDouble()).isEqualTo(2.0);
+    }
+
+    @Test
+    void withALocaliserThePathIsTheCorrectedPosesAndTheLandmarksAreInTheMap() throws Exception {
+        ChannelCatalogue localised = new ChannelCatalogue(ChannelCatalogue.Settings.DEFAULT.withLocalised(true), 0);
+        List<String> scenesFromOdometry = new ArrayList<>();
+        for (ChannelCatalogue.Message m : localised.translate(post(Pose2D.ROBOT_POSE, new Pose2D(500, 0, 0), 1_000))) {
+            scenesFromOdometry.add(m.channel().topic());
+        }
+        Pose2D odometry = new Pose2D(500, 0, 0);
+        Pose2D correction = new Pose2D(0, 300, 0);
+        List<ChannelCatalogue.Message> fromLocaliser = localised.translate(post(LocalisedPose.KEY, new LocalisedPose(
+                2_000, 1, correction.compose(odometry), odometry, correction, LocalisedPose.Covariance.ZERO,
+                LocalisedPose.Quality.MATCHED, 1, 100), 2_000));
+        List<ChannelCatalogue.Message> landmark = localised.translate(post(MapLandmark.key("door"),
+                new MapLandmark("door", 3.0, 1.0, 0.2, "visited", 5), 3_000));
+
+        assertThat(scenesFromOdometry).as("the odometry's path drifts: not drawn").doesNotContain(
+                ChannelCatalogue.TRAJECTORY_SCENE_TOPIC);
+        ChannelCatalogue.Message path = fromLocaliser.stream()
+                .filter(m -> m.channel().topic().equals(ChannelCatalogue.TRAJECTORY_SCENE_TOPIC)).findFirst().orElseThrow();
+        JsonNode entity = JSON.readTree(path.data()).get("entities").get(0);
+        assertThat(entity.get("frame_id").asText()).isEqualTo("map");
+        assertThat(entity.get("lines").get(0).get("points").get(0).get("y").asDouble()).isEqualTo(0.3);
+        assertThat(FoxgloveSceneUpdate.decode(landmark.get(1).data())).singleElement()
+                .satisfies(c -> assertThat(c.frameId()).isEqualTo("map"));
     }
 
     @Test

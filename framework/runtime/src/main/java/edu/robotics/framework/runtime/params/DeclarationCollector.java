@@ -134,6 +134,11 @@ public final class DeclarationCollector implements ParameterDeclarations {
     }
 
     @Override
+    public ParameterDeclarations pose(String key, String defaultValue, String description) {
+        return add(key, ParameterType.POSE, defaultValue, false, 0, 0, false, List.of(), description);
+    }
+
+    @Override
     public ParameterDeclarations check(String key, ValueCheck check) {
         String full = fullKey(namespace, key);
         ParameterSpec spec = specs.get(full);
