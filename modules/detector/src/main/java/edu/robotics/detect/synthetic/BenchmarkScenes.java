@@ -48,7 +48,7 @@ public final class BenchmarkScenes {
         for (int i = 0; i < scenes; i++) {
             ClutterWorld.Scene scene = world.next();
             detector.detect(scene.scan(), workspace);
-            score.add(scene.targets(), workspace);
+            score.add(scene, workspace);
         }
         return score;
     }

@@ -24,21 +24,25 @@ import java.util.Random;
  *       or concave, 40-140 deg of arc).</li>
  * </ul>
  *
- * <p>The laser model, per beam:
+ * <p>The laser model, per beam (the scene model the issue asked for: deliberately not the detector's
+ * own noise model, and unchanged since it was introduced so that figures stay comparable):
  * <ul>
  *   <li>a footprint of four sub-rays across half a step; where they hit surfaces more than 20 mm apart
  *       the return is a mixed pixel: 60 % the energy-weighted mean range of the sub-rays (a reading
  *       between the two surfaces), 30 % the nearest, 10 % no return;</li>
  *   <li>range noise that grows with range and with the incidence angle, with heavy tails: sigma =
- *       (3 mm + 1.5 mm per metre) x (1 + 0.7 (1 - cos incidence)), and one reading in 25 drawn with
- *       three times that sigma; then rounded to whole millimetres;</li>
- *   <li>2 % of the returns dropped at random, and half of those at grazing incidence (cos below 0.1);</li>
- *   <li>1 % spurious short returns (dust, reflections): a range uniform between 0.05 m and the true one.</li>
+ *       ({@link #SIGMA_AT_ZERO_M} + {@link #SIGMA_PER_M} per metre) x (1 + {@link #INCIDENCE_GAIN}
+ *       (1 - cos incidence)), and one reading in {@link #TAIL_ONE_IN} drawn with {@link #TAIL_FACTOR}
+ *       times that sigma; then rounded to whole millimetres;</li>
+ *   <li>{@link #DROPOUT_RATE} of the returns dropped at random, and half of those at grazing incidence
+ *       (cos below 0.1);</li>
+ *   <li>{@link #SHORT_SPURIOUS_RATE} spurious short returns (dust, reflections): a range uniform between
+ *       0.05 m and the true one.</li>
  * </ul>
- * Ground truth, from the noise-free centre rays: a target is {@link DetectionScore.Kind#VISIBLE} when at
- * least 3 beams hit it and no beam inside its silhouette stops elsewhere and the silhouette is inside
- * the field of view; {@link DetectionScore.Kind#PARTLY_HIDDEN} when it is hidden or cut that way but at
- * least 5 beams hit it and they cover at least 60 % of the silhouette's beams; otherwise neutral.
+ * Ground truth, from the noise-free centre rays: for every target the beams that hit it first and the
+ * beams of its silhouette (also those beyond the field of view), from which {@link DetectionScore.Truth#kind}
+ * decides what a detector must find; for every beam, the kind of surface its centre ray hits first
+ * ({@link Scene#surfaceAt}), so that false positives can be told apart.
  * Seeded: the same seed always gives the same scenes.
  */
 public final class ClutterWorld {
@@ -51,6 +55,19 @@ public final class ClutterWorld {
     private static final double FOOTPRINT = 0.5 * STEP;
     private static final double MIXED_DEPTH_M = 0.02;
     private static final double TARGET_CLEARANCE_M = 0.5;
+    /** Range noise (1 sigma, before the tail) at zero range, m: with {@link #SIGMA_PER_M}, 4 mm at 1 m. */
+    static final double SIGMA_AT_ZERO_M = 0.003;
+    /** Growth of the range noise per metre of range. */
+    static final double SIGMA_PER_M = 0.0015;
+    /** Growth of the noise with the incidence angle: sigma times {@code 1 + this (1 - cos incidence)}. */
+    static final double INCIDENCE_GAIN = 0.7;
+    /** One reading in this many is drawn with {@link #TAIL_FACTOR} times the sigma (heavy tails). */
+    static final int TAIL_ONE_IN = 25;
+    static final double TAIL_FACTOR = 3.0;
+    /** Returns dropped at random. */
+    static final double DROPOUT_RATE = 0.02;
+    /** Spurious short returns (dust, reflections). */
+    static final double SHORT_SPURIOUS_RATE = 0.01;
 
     private final Random random;
     private long counter;
@@ -60,10 +77,42 @@ public final class ClutterWorld {
         this.random = new Random(seed);
     }
 
-    /** One generated scan with what it contains. */
-    public record Scene(LaserRangeScanData scan, List<DetectionScore.Truth> targets) {
+    /** What a beam's centre ray hits first: the kinds of surface a scene is made of. */
+    public enum SurfaceKind {
+        /** A room wall or the inner wall. */
+        WALL,
+        /** A side of a box (0.2-0.8 m). */
+        BOX,
+        /** A side or the end of an 18 mm board. */
+        BOARD,
+        /** A chair leg (square or round). */
+        CHAIR_LEG,
+        /** A thin pole (radius 8-35 mm). */
+        POLE,
+        /** A round pillar too big to be a target (radius 0.35-0.60 m). */
+        PILLAR,
+        /** A piece of curved wall. */
+        CURVED_WALL,
+        /** A target cylinder. */
+        TARGET
+    }
+
+    /**
+     * One generated scan with what it contains.
+     *
+     * @param scan    the simulated scan
+     * @param targets the target cylinders with their beam counts
+     * @param surface for every beam, what its noise-free centre ray hits first (null: nothing within range)
+     */
+    public record Scene(LaserRangeScanData scan, List<DetectionScore.Truth> targets, List<SurfaceKind> surface) {
         public Scene {
             targets = List.copyOf(targets);
+            surface = java.util.Collections.unmodifiableList(new ArrayList<>(surface));
+        }
+
+        /** What beam {@code i}'s centre ray hits first, or null when nothing is within range. */
+        public SurfaceKind surfaceAt(int i) {
+            return surface.get(i);
         }
     }
 
@@ -74,6 +123,9 @@ public final class ClutterWorld {
 
         /** Distance from a point to the surface (for placement), m. */
         double distance(double px, double py);
+
+        /** What the surface is part of. */
+        SurfaceKind kind();
     }
 
     /** Scratch for the incidence of the last hit. */
@@ -81,7 +133,7 @@ public final class ClutterWorld {
         double cosIncidence;
     }
 
-    private record Segment(double ax, double ay, double bx, double by) implements Surface {
+    private record Segment(double ax, double ay, double bx, double by, SurfaceKind kind) implements Surface {
         @Override
         public double hit(double dx, double dy, Hit out) {
             double ex = bx - ax;
@@ -112,7 +164,7 @@ public final class ClutterWorld {
     }
 
     /** A full circle (a cylinder, leg, pole or pillar). */
-    private record Disc(double cx, double cy, double r) implements Surface {
+    private record Disc(double cx, double cy, double r, SurfaceKind kind) implements Surface {
         @Override
         public double hit(double dx, double dy, Hit out) {
             double along = cx * dx + cy * dy;
@@ -138,7 +190,7 @@ public final class ClutterWorld {
     }
 
     /** Part of a circle's boundary, between two angles (counter-clockwise from {@code from}, {@code extent} rad). */
-    private record Arc(double cx, double cy, double r, double from, double extent) implements Surface {
+    private record Arc(double cx, double cy, double r, double from, double extent, SurfaceKind kind) implements Surface {
         @Override
         public double hit(double dx, double dy, Hit out) {
             double along = cx * dx + cy * dy;
@@ -182,8 +234,8 @@ public final class ClutterWorld {
         repeat(random.nextInt(4), () -> box(clutter));
         repeat(random.nextInt(3), () -> board(clutter));
         repeat(random.nextInt(3), () -> chair(clutter));
-        repeat(random.nextInt(4), () -> disc(clutter, between(0.008, 0.035)));
-        repeat(random.nextInt(2), () -> disc(clutter, between(0.35, 0.60)));
+        repeat(random.nextInt(4), () -> disc(clutter, between(0.008, 0.035), SurfaceKind.POLE));
+        repeat(random.nextInt(2), () -> disc(clutter, between(0.35, 0.60), SurfaceKind.PILLAR));
         repeat(random.nextInt(3), () -> curvedWall(clutter));
         List<Disc> targets = new ArrayList<>();
         int wanted = 1 + random.nextInt(5);
@@ -194,7 +246,9 @@ public final class ClutterWorld {
         all.addAll(targets);
         long index = counter++;
         LaserRangeScanData scan = scan(all, index);
-        return new Scene(scan, truth(all, clutter.size(), targets));
+        List<SurfaceKind> surface = new ArrayList<>(BEAMS);
+        List<DetectionScore.Truth> truth = truth(all, clutter.size(), targets, surface);
+        return new Scene(scan, truth, surface);
     }
 
     private static void repeat(int times, Runnable r) {
@@ -232,14 +286,14 @@ public final class ClutterWorld {
             local[k][1] = -s * px + c * py;
         }
         for (int k = 0; k < 4; k++) {
-            out.add(new Segment(local[k][0], local[k][1], local[(k + 1) % 4][0], local[(k + 1) % 4][1]));
+            out.add(new Segment(local[k][0], local[k][1], local[(k + 1) % 4][0], local[(k + 1) % 4][1], SurfaceKind.WALL));
         }
         if (random.nextInt(3) == 0) {
             double[] p = place(1.5);
             double a = between(0, Math.PI);
             double half = between(0.5, 2.5);
             Segment inner = new Segment(p[0] - half * Math.cos(a), p[1] - half * Math.sin(a),
-                    p[0] + half * Math.cos(a), p[1] + half * Math.sin(a));
+                    p[0] + half * Math.cos(a), p[1] + half * Math.sin(a), SurfaceKind.WALL);
             if (inner.distance(0, 0) > 0.5) {
                 out.add(inner);
             }
@@ -247,7 +301,8 @@ public final class ClutterWorld {
     }
 
     /** A rectangle of the given half sizes around a point, rotated: its four sides. */
-    private static List<Segment> rectangle(double cx, double cy, double halfW, double halfD, double angle) {
+    private static List<Segment> rectangle(double cx, double cy, double halfW, double halfD, double angle,
+                                           SurfaceKind kind) {
         double c = Math.cos(angle);
         double s = Math.sin(angle);
         double[][] k = {{-halfW, -halfD}, {halfW, -halfD}, {halfW, halfD}, {-halfW, halfD}};
@@ -256,7 +311,7 @@ public final class ClutterWorld {
             double[] a = k[i];
             double[] b = k[(i + 1) % 4];
             sides.add(new Segment(cx + c * a[0] - s * a[1], cy + s * a[0] + c * a[1],
-                    cx + c * b[0] - s * b[1], cy + s * b[0] + c * b[1]));
+                    cx + c * b[0] - s * b[1], cy + s * b[0] + c * b[1], kind));
         }
         return sides;
     }
@@ -266,7 +321,7 @@ public final class ClutterWorld {
         double hw = between(0.1, 0.4);
         double hd = between(0.1, 0.4);
         if (Math.hypot(p[0], p[1]) - Math.hypot(hw, hd) > 0.4) {
-            out.addAll(rectangle(p[0], p[1], hw, hd, between(0, Math.PI)));
+            out.addAll(rectangle(p[0], p[1], hw, hd, between(0, Math.PI), SurfaceKind.BOX));
         }
     }
 
@@ -274,7 +329,7 @@ public final class ClutterWorld {
         double[] p = place(1.0);
         double half = between(0.15, 0.75);
         if (Math.hypot(p[0], p[1]) - half > 0.4) {
-            out.addAll(rectangle(p[0], p[1], half, 0.009, between(0, Math.PI)));
+            out.addAll(rectangle(p[0], p[1], half, 0.009, between(0, Math.PI), SurfaceKind.BOARD));
         }
     }
 
@@ -293,16 +348,16 @@ public final class ClutterWorld {
                 continue;
             }
             if (square) {
-                out.addAll(rectangle(lx, ly, size, size, a));
+                out.addAll(rectangle(lx, ly, size, size, a, SurfaceKind.CHAIR_LEG));
             } else {
-                out.add(new Disc(lx, ly, size));
+                out.add(new Disc(lx, ly, size, SurfaceKind.CHAIR_LEG));
             }
         }
     }
 
-    private void disc(List<Surface> out, double radius) {
+    private void disc(List<Surface> out, double radius, SurfaceKind kind) {
         double[] p = place(0.5 + radius);
-        out.add(new Disc(p[0], p[1], radius));
+        out.add(new Disc(p[0], p[1], radius, kind));
     }
 
     private void curvedWall(List<Surface> out) {
@@ -312,7 +367,7 @@ public final class ClutterWorld {
         // convex: the arc faces the laser; concave: the laser looks at its inside
         double towards = Math.atan2(-p[1], -p[0]);
         double middle = random.nextBoolean() ? towards : towards + Math.PI;
-        Arc arc = new Arc(p[0], p[1], r, middle - extent / 2, extent);
+        Arc arc = new Arc(p[0], p[1], r, middle - extent / 2, extent, SurfaceKind.CURVED_WALL);
         if (arc.distance(0, 0) > 0.5) {
             out.add(arc);
         }
@@ -322,7 +377,7 @@ public final class ClutterWorld {
         for (int attempt = 0; attempt < 60; attempt++) {
             double radius = between(0.05, 0.30);
             double[] p = place(0.5);
-            Disc d = new Disc(p[0], p[1], radius);
+            Disc d = new Disc(p[0], p[1], radius, SurfaceKind.TARGET);
             if (Math.hypot(p[0], p[1]) - radius < 0.3 || !inside(clutter, d)) {
                 continue;
             }
@@ -414,16 +469,16 @@ public final class ClutterWorld {
                 }
             }
             if (Double.isFinite(r)) {
-                double sigma = (0.003 + 0.0015 * r) * (1 + 0.7 * (1 - cosIncidence));
-                if (random.nextInt(25) == 0) {
-                    sigma *= 3;
+                double sigma = (SIGMA_AT_ZERO_M + SIGMA_PER_M * r) * (1 + INCIDENCE_GAIN * (1 - cosIncidence));
+                if (random.nextInt(TAIL_ONE_IN) == 0) {
+                    sigma *= TAIL_FACTOR;
                 }
                 r += sigma * random.nextGaussian();
-                if (random.nextDouble() < 0.01) {
+                if (random.nextDouble() < SHORT_SPURIOUS_RATE) {
                     r = between(0.05, r);
                 }
             }
-            if (random.nextDouble() < 0.02 || cosIncidence < 0.1 && random.nextBoolean()) {
+            if (random.nextDouble() < DROPOUT_RATE || cosIncidence < 0.1 && random.nextBoolean()) {
                 dropped = true;
             }
             long v = dropped || !Double.isFinite(r) ? MAX_MM : Math.round(r * 1000);
@@ -439,15 +494,18 @@ public final class ClutterWorld {
                 .maxRangeMm(MAX_MM).scanCounter(index).acquisitionNanos(index * 26_666_667L).build();
     }
 
-    private static List<DetectionScore.Truth> truth(List<Surface> all, int firstTarget, List<Disc> targets) {
+    private static List<DetectionScore.Truth> truth(List<Surface> all, int firstTarget, List<Disc> targets,
+                                                    List<SurfaceKind> surfaceOut) {
         int[] first = new int[BEAMS];
         Hit hit = new Hit();
         double[] t = new double[1];
         for (int i = 0; i < BEAMS; i++) {
-            first[i] = nearest(all, START + i * STEP, t, hit);
+            double angle = START + i * STEP;
+            first[i] = nearest(all, angle, t, hit);
             if (t[0] * 1000 >= MAX_MM) {
                 first[i] = -1;
             }
+            surfaceOut.add(first[i] < 0 ? null : all.get(first[i]).kind());
         }
         List<DetectionScore.Truth> out = new ArrayList<>();
         for (int k = 0; k < targets.size(); k++) {
@@ -466,16 +524,7 @@ public final class ClutterWorld {
             // beams the silhouette would get beyond the field of view
             double outside = Math.max(0, START - (bearing - half)) + Math.max(0, bearing + half - (START + (BEAMS - 1) * STEP));
             silhouette += (int) Math.round(outside / STEP);
-            boolean whole = hits == silhouette;
-            DetectionScore.Kind kind;
-            if (whole && hits >= 3) {
-                kind = DetectionScore.Kind.VISIBLE;
-            } else if (!whole && hits >= 5 && hits >= 0.6 * silhouette) {
-                kind = DetectionScore.Kind.PARTLY_HIDDEN;
-            } else {
-                kind = DetectionScore.Kind.NEUTRAL;
-            }
-            out.add(new DetectionScore.Truth(d.cx(), d.cy(), d.r(), kind));
+            out.add(new DetectionScore.Truth(d.cx(), d.cy(), d.r(), hits, silhouette));
         }
         return out;
     }
