@@ -385,6 +385,14 @@ public final class CircleFitter {
         return true;
     }
 
+    /** Restores a circle the fitter held before (centre, radius, RMS residual). */
+    void set(double centreX, double centreY, double radius, double rms) {
+        this.centreX = centreX;
+        this.centreY = centreY;
+        this.radius = radius;
+        this.rms = rms;
+    }
+
     /** Sum of squared geometric errors of the points against a circle. */
     static double cost(double[] x, double[] y, int from, int to, double a, double b, double r) {
         double sum = 0;

@@ -33,39 +33,9 @@ import java.util.Objects;
  * <p>Not thread-safe (it keeps fit scratch state): one detector per thread, like the workspace.
  */
 public final class CylinderDetector {
-    /**
-     * Gauss-Newton steps after the algebraic fit. On both benchmark worlds two give the same recall,
-     * precision and centre error as three (measured), at 4 % less time per CSAIL scan.
-     */
-    private static final int REFINE_ITERATIONS = 2;
-    /** An algebraic fit this many times over the residual bound is not refined: refinement would not rescue it. */
-    private static final double GIVE_UP_RESIDUALS = 3.0;
-    /** How far (in beam steps) a fitted silhouette may extend past a visible end next to a closer object. */
-    private static final double TRUNCATION_TOLERANCE_STEPS = 2.0;
-    /** The centre must lie at least this fraction of the radius behind the mean point range (about 0.8 for a cylinder). */
-    private static final double CONVEX_MARGIN = 0.25;
-    /** An end reading this many sigma_r off the circle fitted to the other readings is a mixed pixel and is trimmed. */
-    private static final double MIXED_PIXEL_SIGMAS = 3.0;
-    /** An end reading this many sigma_r off the circle fitted with it is suspected and checked by a refit without it. */
-    private static final double SUSPECT_SIGMAS = 1.5;
-    /**
-     * A segment is a corner when two lines meeting at its farthest-from-chord reading leave a sum of
-     * squared residuals smaller than the circle's by more than this many sigma_r squared: the two-line
-     * model has one parameter more, which buys about one sigma_r squared on any arc; 4 is the 95 %
-     * point of chi-square with one degree of freedom.
-     */
-    private static final double CORNER_SIGNIFICANCE = 4.0;
-    /** Fewest readings for the corner test: on fewer, noise decides between corner and arc. */
-    private static final int CORNER_MIN_POINTS = 6;
-    /**
-     * Relative margin on the radius bounds: a fitted radius is uncertain by several percent on short
-     * noisy arcs, so a cylinder at the configured bound is not lost to its own fit noise.
-     */
-    private static final double RADIUS_MARGIN = 0.1;
-
     private final DetectorSettings settings;
     private final AdaptiveBreakpointCriterion criterion = new AdaptiveBreakpointCriterion();
-    private final CircleFitter fitter = new CircleFitter();
+    private final SegmentClassifier classifier;
 
     /** Per scan: the accuracy model and the adaptive factors for gaps of 1..bridge+1 steps (NaN: lambda too small). */
     private RangeAccuracy accuracy;
@@ -77,6 +47,7 @@ public final class CylinderDetector {
 
     public CylinderDetector(DetectorSettings settings) {
         this.settings = Objects.requireNonNull(settings, "settings");
+        this.classifier = new SegmentClassifier(settings);
     }
 
     public DetectorSettings settings() {
@@ -119,8 +90,9 @@ public final class CylinderDetector {
         segment(ws);
         ws.objectCount = 0;
         for (int s = 0; s < ws.segmentCount; s++) {
-            ws.verdict[s] = classify(ws, s);
+            ws.verdict[s] = classifier.classify(ws, s);
         }
+        dropDuplicates(ws);
         return ws.objectCount;
     }
 
@@ -130,6 +102,7 @@ public final class CylinderDetector {
         criterion.configure(ws.angleStepRad, settings.lambdaRad(), a.sigmaM(1.0));
         if (a != accuracy) {
             accuracy = a;
+            classifier.configure(a);
             nearNoise = 3 * a.nearSigmaM();
             farNoise = 3 * a.farSigmaM();
             noiseBreak = a.breakM();
@@ -365,295 +338,39 @@ public final class CylinderDetector {
     }
 
     /**
-     * Stage 5 for one segment: the checks, cheapest first; the first that fails is the verdict. An
-     * accepted cylinder is appended to the workspace's objects.
+     * Two solid cylinders cannot overlap: of two accepted circles that do (centres closer than the sum
+     * of their radii), both are pieces of one cylinder split by a stray reading or a closer object, and
+     * the one fitted to fewer readings is dropped ({@link SegmentVerdict#DUPLICATE}).
      */
-    private SegmentVerdict classify(ScanWorkspace ws, int s) {
-        int from = ws.segmentStart[s];
-        int to = ws.segmentEnd[s];
-        if (to - from + 1 < settings.minPoints()) {
-            return SegmentVerdict.TOO_FEW_POINTS;
-        }
-        double[] x = ws.x;
-        double[] y = ws.y;
-        double cdx = x[to] - x[from];
-        double cdy = y[to] - y[from];
-        double chord2 = cdx * cdx + cdy * cdy;
-        double minChord = settings.minChordM();
-        double maxChord = settings.maxChordM();
-        if (chord2 < minChord * minChord || chord2 > maxChord * maxChord) {
-            return SegmentVerdict.CHORD_OUT_OF_RANGE;
-        }
-        // the segment's usable points, compact, for the fits
-        double[] px = ws.fitX;
-        double[] py = ws.fitY;
-        double[] pr = ws.fitRange;
-        int[] beam = ws.fitBeam;
-        int m = 0;
-        for (int i = from; i <= to; i++) {
-            if (ws.usable[i]) {
-                px[m] = x[i];
-                py[m] = y[i];
-                pr[m] = ws.range[i];
-                beam[m] = i;
-                m++;
-            }
-        }
-        if (m < settings.minPoints()) {
-            return SegmentVerdict.TOO_FEW_POINTS;
-        }
-        // what lies across each end: a closer reading hides part of the object, so does the scan's edge
-        boolean hiddenBefore = hiddenAcross(ws, from, -1);
-        boolean hiddenAfter = hiddenAcross(ws, to, +1);
-        int lo = 0;
-        int hi = m - 1;
-        SegmentVerdict shape = shape(ws, lo, hi, hiddenBefore, hiddenAfter);
-        // mixed pixels: an end reading next to a break (not the scan's edge) that lies well off the circle
-        // fitted to the other readings lies between two surfaces and is trimmed. Tried where it matters and
-        // is cheap: when the circle was accepted or only just failed the residual bound, on the end that
-        // lies farther off it (if more than 1.5 sigma_r); the refit without it is kept when it is a
-        // cylinder that the end lies clearly (3 sigma_r) off
-        boolean nearMiss = shape == SegmentVerdict.RESIDUAL_TOO_LARGE
-                && fitter.rms() < 2 * settings.maxResidualM(accuracy.sigmaM(mean(pr, lo, hi)));
-        if (nearMiss && hi - lo + 1 >= CORNER_MIN_POINTS
-                && cornerLike(px, py, lo, hi, fitter.rms(), accuracy.sigmaM(mean(pr, lo, hi)))) {
-            // the residual is high because this is a corner, not because of a stray end: trimming an end
-            // would leave too few readings to tell the corner from an arc
-            return SegmentVerdict.CORNER_LIKE;
-        }
-        if (shape == SegmentVerdict.CYLINDER || nearMiss) {
-            double offLo = from > 0 ? offCircle(px[lo], py[lo]) / accuracy.sigmaM(pr[lo]) : 0;
-            double offHi = to < ws.n - 1 ? offCircle(px[hi], py[hi]) / accuracy.sigmaM(pr[hi]) : 0;
-            if (Math.max(offLo, offHi) > SUSPECT_SIGMAS) {
-                int end = offLo >= offHi ? lo : hi;
-                int a = end == lo ? lo + 1 : lo;
-                int b = end == hi ? hi - 1 : hi;
-                if (CircleFitter.lineResidual(px, py, a, b) < settings.minLineResidualM(accuracy.sigmaM(mean(pr, a, b)))) {
-                    // a straight piece whose stray end reading alone made it look curved
-                    return SegmentVerdict.LINE_LIKE;
-                }
-                SegmentVerdict trimmed = b - a + 1 >= settings.minPoints() ? shape(ws, a, b, hiddenBefore, hiddenAfter)
-                        : SegmentVerdict.TOO_FEW_POINTS;
-                if (trimmed == SegmentVerdict.CYLINDER
-                        && offCircle(px[end], py[end]) > MIXED_PIXEL_SIGMAS * accuracy.sigmaM(pr[end])) {
-                    lo = a;
-                    hi = b;
-                    shape = trimmed;
-                } else if (shape == SegmentVerdict.CYLINDER) {
-                    // no mixed pixel after all: back to the circle of every reading
-                    shape = shape(ws, lo, hi, hiddenBefore, hiddenAfter);
+    static void dropDuplicates(ScanWorkspace ws) {
+        int kept = 0;
+        for (int k = 0; k < ws.objectCount; k++) {
+            int twin = -1;
+            for (int j = 0; j < ws.objectCount; j++) {
+                if (j != k && overlap(ws, j, k)
+                        && (ws.objectPoints[j] > ws.objectPoints[k] || ws.objectPoints[j] == ws.objectPoints[k] && j < k)) {
+                    twin = j;
+                    break;
                 }
             }
-        }
-        if (shape != SegmentVerdict.CYLINDER) {
-            return shape;
-        }
-        int count = hi - lo + 1;
-        double rms = fitter.rms();
-        double radius = fitter.radius();
-        double cx = fitter.centreX();
-        double cy = fitter.centreY();
-        double centreRange = Math.sqrt(cx * cx + cy * cy);
-        int first = beam[lo];
-        int last = beam[hi];
-        // visibility: the silhouette (centre bearing +- asin(r / |c|)) against the beams that saw it
-        double half = Math.asin(Math.min(1.0, radius / centreRange));
-        double relative = bearingFrom(ws, first, cx, cy);
-        double span = (last - first) * ws.angleStepRad;
-        double tolerance = TRUNCATION_TOLERANCE_STEPS * ws.angleStepRad;
-        boolean partial = hiddenBefore && relative - half < -tolerance || hiddenAfter && relative + half > span + tolerance;
-        double seenFrom = Math.max(relative - half, -0.5 * ws.angleStepRad);
-        double seenTo = Math.min(relative + half, span + 0.5 * ws.angleStepRad);
-        double fraction = Math.max(0, Math.min(1, (seenTo - seenFrom) / (2 * half)));
-        if (partial && (!settings.acceptOccluded() || fraction < settings.minVisibleFraction())) {
-            return SegmentVerdict.OCCLUDED;
-        }
-        if (hiddenBefore && hiddenAfter && count < CORNER_MIN_POINTS) {
-            // a few readings seen through a gap between two closer objects: a piece of whatever lies
-            // behind (usually a wall) fits a small circle as well as a cylinder would
-            return SegmentVerdict.OCCLUDED;
-        }
-        int k = ws.objectCount++;
-        ws.objectX[k] = cx;
-        ws.objectY[k] = cy;
-        ws.objectRadius[k] = radius;
-        ws.objectResidual[k] = rms;
-        ws.objectSegment[k] = s;
-        ws.objectPoints[k] = count;
-        ws.objectFirstBeam[k] = first;
-        ws.objectLastBeam[k] = last;
-        ws.objectPartial[k] = partial;
-        ws.objectVisibleFraction[k] = fraction;
-        return SegmentVerdict.CYLINDER;
-    }
-
-    /**
-     * Fits the circle to the segment's compact points {@code [lo..hi]} and runs the shape checks:
-     * residual, convex towards the sensor with the centre inside the bearings (unless that side is
-     * hidden), clearly better than a line, not a corner of two straight pieces.
-     *
-     * @return {@link SegmentVerdict#CYLINDER} when all pass (the fitter holds the circle), else the first failure
-     */
-    private SegmentVerdict shape(ScanWorkspace ws, int lo, int hi, boolean hiddenBefore, boolean hiddenAfter) {
-        double[] px = ws.fitX;
-        double[] py = ws.fitY;
-        double[] pr = ws.fitRange;
-        double meanRange = mean(pr, lo, hi);
-        double sigma = accuracy.sigmaM(meanRange);
-        SegmentVerdict fit = fit(px, py, lo, hi, sigma);
-        if (fit != null) {
-            return fit;
-        }
-        int count = hi - lo + 1;
-        double rms = fitter.rms();
-        if (rms > settings.maxResidualM(sigma)) {
-            return SegmentVerdict.RESIDUAL_TOO_LARGE;
-        }
-        double cx = fitter.centreX();
-        double cy = fitter.centreY();
-        int first = ws.fitBeam[lo];
-        int last = ws.fitBeam[hi];
-        // seen from outside, every visible point of a circle is closer than its centre, and the
-        // centre's bearing lies between the first and last beam (cross products: no trigonometry)
-        boolean afterFirst = ws.cos[first] * cy - ws.sin[first] * cx >= 0;
-        boolean beforeLast = cx * ws.sin[last] - cy * ws.cos[last] >= 0;
-        if (Math.sqrt(cx * cx + cy * cy) - meanRange < CONVEX_MARGIN * fitter.radius()
-                || !afterFirst && !hiddenBefore || !beforeLast && !hiddenAfter) {
-            return SegmentVerdict.NOT_CONVEX;
-        }
-        if (fitter.lineResidual() < settings.lineRatio() * rms) {
-            return SegmentVerdict.LINE_LIKE;
-        }
-        if (count >= CORNER_MIN_POINTS && cornerLike(px, py, lo, hi, rms, sigma)) {
-            return SegmentVerdict.CORNER_LIKE;
-        }
-        return SegmentVerdict.CYLINDER;
-    }
-
-    /**
-     * Whether two straight pieces explain the points {@code [lo..hi]} significantly better than the
-     * circle with RMS residual {@code rms} does (the noise is the larger of the datasheet's sigma and
-     * what the circle leaves: a noisier laser than its datasheet says must not turn every arc into a
-     * corner).
-     */
-    private static boolean cornerLike(double[] px, double[] py, int lo, int hi, double rms, double sigma) {
-        int count = hi - lo + 1;
-        double twoLines = twoLineSquares(px, py, lo, hi);
-        double noise2 = Math.max(sigma * sigma, rms * rms);
-        return rms * rms * count - twoLines > CORNER_SIGNIFICANCE * noise2;
-    }
-
-    /** Whether compact point {@code k} is a trimmable end that lies suspiciously far off the current circle. */
-    private boolean suspect(ScanWorkspace ws, int k, boolean nextToABreak) {
-        return nextToABreak && offCircle(ws.fitX[k], ws.fitY[k]) > SUSPECT_SIGMAS * accuracy.sigmaM(ws.fitRange[k]);
-    }
-
-    /**
-     * Fits the circle to {@code px/py[lo..hi]}: algebraic, straightness, radius plausibility, then
-     * Gauss-Newton (or the fixed-radius fit) and the radius bounds.
-     *
-     * @return null when the fit stands (the fitter holds it), else the verdict that rejects it
-     */
-    private SegmentVerdict fit(double[] px, double[] py, int lo, int hi, double sigma) {
-        if (!fitter.fitAlgebraicCircle(px, py, lo, hi)) {
-            return SegmentVerdict.FIT_FAILED;
-        }
-        if (fitter.lineResidual() < settings.minLineResidualM(sigma)) {
-            return SegmentVerdict.LINE_LIKE;
-        }
-        if (settings.hasFixedRadius()) {
-            if (!fitter.fitFixedRadius(px, py, lo, hi, settings.fixedRadiusM(), REFINE_ITERATIONS + 3)) {
-                return SegmentVerdict.FIT_FAILED;
-            }
-            return null;
-        }
-        // far outside the bounds no refinement brings it back: spare the iterations
-        double algebraic = fitter.radius();
-        if (algebraic > 2 * settings.maxRadiusM() || algebraic < 0.5 * settings.minRadiusM()) {
-            return SegmentVerdict.RADIUS_OUT_OF_RANGE;
-        }
-        int iterations = settings.refine() ? REFINE_ITERATIONS : 0;
-        // give up after the first pass when the algebraic circle is far worse than either bound it must
-        // meet: the residual bound, or a line's residual over the line ratio (refinement lowers the
-        // residual by a few percent on such arcs, never by half)
-        double giveUp = Math.min(GIVE_UP_RESIDUALS * settings.maxResidualM(sigma),
-                2 * fitter.lineResidual() / settings.lineRatio());
-        fitter.refine(px, py, lo, hi, iterations, giveUp);
-        double radius = fitter.radius();
-        if (radius < (1 - RADIUS_MARGIN) * settings.minRadiusM() || radius > (1 + RADIUS_MARGIN) * settings.maxRadiusM()) {
-            return SegmentVerdict.RADIUS_OUT_OF_RANGE;
-        }
-        return null;
-    }
-
-    /** Distance of a point from the fitter's current circle, m. */
-    private double offCircle(double px, double py) {
-        double dx = px - fitter.centreX();
-        double dy = py - fitter.centreY();
-        return Math.abs(Math.sqrt(dx * dx + dy * dy) - fitter.radius());
-    }
-
-    /**
-     * Whether what lies across the end {@code end} of a segment (direction -1: before it, +1: after
-     * it) can hide part of the object: the edge of the field of view, or the first valid reading within
-     * the bridge distance being closer. A missing reading alone hides nothing.
-     */
-    private boolean hiddenAcross(ScanWorkspace ws, int end, int direction) {
-        int reach = settings.bridgeBeams() + 1;
-        for (int k = 1; k <= reach; k++) {
-            int i = end + direction * k;
-            if (i < 0 || i >= ws.n) {
-                return true;
-            }
-            if (ws.valid[i]) {
-                return ws.range[i] < ws.range[end];
+            if (twin >= 0) {
+                ws.verdict[ws.objectSegment[k]] = SegmentVerdict.DUPLICATE;
             }
         }
-        return false;
-    }
-
-    /**
-     * Sum of squared residuals of the two-line model that meets at the reading farthest from the chord:
-     * each line a total-least-squares fit of one side (the apex in both), m^2. Infinite without an
-     * interior reading.
-     */
-    static double twoLineSquares(double[] px, double[] py, int lo, int hi) {
-        double cx = px[hi] - px[lo];
-        double cy = py[hi] - py[lo];
-        int apex = -1;
-        double farthest = -1;
-        for (int i = lo + 1; i < hi; i++) {
-            double d = Math.abs(cx * (py[i] - py[lo]) - cy * (px[i] - px[lo]));
-            if (d > farthest) {
-                farthest = d;
-                apex = i;
+        for (int k = 0; k < ws.objectCount; k++) {
+            if (ws.verdict[ws.objectSegment[k]] == SegmentVerdict.DUPLICATE) {
+                continue;
             }
+            if (kept != k) {
+                ws.moveObject(k, kept);
+            }
+            kept++;
         }
-        if (apex < 0) {
-            return Double.POSITIVE_INFINITY;
-        }
-        double left = CircleFitter.lineResidual(px, py, lo, apex);
-        double right = CircleFitter.lineResidual(px, py, apex, hi);
-        return left * left * (apex - lo + 1) + right * right * (hi - apex + 1);
+        ws.objectCount = kept;
     }
 
-    private static double mean(double[] v, int lo, int hi) {
-        double sum = 0;
-        for (int i = lo; i <= hi; i++) {
-            sum += v[i];
-        }
-        return sum / (hi - lo + 1);
-    }
-
-    /** Bearing of a point relative to beam {@code from}, in (-pi, pi] (works for scans that cross +-180 deg). */
-    private static double bearingFrom(ScanWorkspace ws, int from, double px, double py) {
-        double d = Math.atan2(py, px) - ws.angleRad(from);
-        while (d > Math.PI) {
-            d -= 2 * Math.PI;
-        }
-        while (d <= -Math.PI) {
-            d += 2 * Math.PI;
-        }
-        return d;
+    private static boolean overlap(ScanWorkspace ws, int a, int b) {
+        double d = Math.hypot(ws.objectX[a] - ws.objectX[b], ws.objectY[a] - ws.objectY[b]);
+        return d < ws.objectRadius[a] + ws.objectRadius[b];
     }
 }

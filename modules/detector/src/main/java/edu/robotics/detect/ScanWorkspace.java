@@ -40,6 +40,9 @@ public final class ScanWorkspace {
     double[] fitY = new double[0];
     double[] fitRange = new double[0];
     int[] fitBeam = new int[0];
+    /** Scratch points for a refit without one reading. */
+    double[] scratchX = new double[0];
+    double[] scratchY = new double[0];
 
     private int[] mmBuffer = new int[0];
     double[] cos = new double[0];
@@ -192,6 +195,22 @@ public final class ScanWorkspace {
         fitY = new double[readings];
         fitRange = new double[readings];
         fitBeam = new int[readings];
+        scratchX = new double[readings];
+        scratchY = new double[readings];
+    }
+
+    /** Moves detected cylinder {@code from} to slot {@code to} (for dropping objects in place). */
+    void moveObject(int from, int to) {
+        objectX[to] = objectX[from];
+        objectY[to] = objectY[from];
+        objectRadius[to] = objectRadius[from];
+        objectResidual[to] = objectResidual[from];
+        objectSegment[to] = objectSegment[from];
+        objectPoints[to] = objectPoints[from];
+        objectFirstBeam[to] = objectFirstBeam[from];
+        objectLastBeam[to] = objectLastBeam[from];
+        objectPartial[to] = objectPartial[from];
+        objectVisibleFraction[to] = objectVisibleFraction[from];
     }
 
     /** Number of readings of the loaded scan. */

@@ -11,7 +11,10 @@ public enum SegmentVerdict {
     CHORD_OUT_OF_RANGE,
     /** The algebraic fit was singular or gave a negative squared radius. */
     FIT_FAILED,
-    /** The fitted radius is outside the configured bounds. */
+    /**
+     * The fitted radius is outside the configured bounds, or the silhouette (the beams on it) bounds
+     * the radius outside them: a thin pole, a chair leg, a pillar.
+     */
     RADIUS_OUT_OF_RANGE,
     /** The RMS distance of the points from the circle is above the residual bound. */
     RESIDUAL_TOO_LARGE,
@@ -34,6 +37,11 @@ public enum SegmentVerdict {
      * partly hidden cylinders are not reported ({@link DetectorSettings#acceptOccluded()}).
      */
     OCCLUDED,
+    /**
+     * Accepted as a circle, but it overlaps a cylinder fitted to more readings: two pieces of one
+     * cylinder (split by a stray reading or a closer object); only the larger is reported.
+     */
+    DUPLICATE,
     /** Accepted: reported as a cylinder (fully visible, or partly hidden and flagged so). */
     CYLINDER
 }

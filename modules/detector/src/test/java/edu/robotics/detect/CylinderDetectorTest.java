@@ -304,6 +304,28 @@ class CylinderDetectorTest {
     }
 
     @Test
+    void cylinderReachingTheEdgeOfTheFieldOfViewIsFlaggedPartlyHidden() {
+        // the silhouette ends a third of a step beyond -90 deg: its fit barely passes beam 0, yet the
+        // scan cannot tell whether more of the object lies beyond the edge
+        double bearing = -Math.PI / 2 + Math.asin(0.15 / 2) - ScanFixtures.LMS_STEP / 3;
+        ScanWorkspace ws = detect(cylinder(2 * Math.cos(bearing), 2 * Math.sin(bearing), 0.15));
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectFirstIndex(0)).isZero();
+        assertThat(ws.objectPartlyHidden(0)).isTrue();
+    }
+
+    @Test
+    void cylinderReachingTheFarEdgeOfTheFieldOfViewIsFlaggedPartlyHidden() {
+        double bearing = Math.PI / 2 - Math.asin(0.15 / 2) + ScanFixtures.LMS_STEP / 3;
+        ScanWorkspace ws = detect(cylinder(2 * Math.cos(bearing), 2 * Math.sin(bearing), 0.15));
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectLastIndex(0)).isEqualTo(360);
+        assertThat(ws.objectPartlyHidden(0)).isTrue();
+    }
+
+    @Test
     void fixedRadiusModeReportsTheKnownRadius() {
         CylinderDetector fixed = new CylinderDetector(DetectorSettings.builder().fixedRadiusM(0.15).build());
 

@@ -97,8 +97,32 @@ class RealLogRegressionTest {
                 + " [109-112] [113-142] [143-144] [145-148] [151-156] [157-158] [159-160] [163-164] [165-170]"
                 + " [171-172] [173-200] [201-256] [257-266] [267-268] [269-270] [271-272] [273-274] [275-286]"
                 + " [287-292] [293-304] [305-306] [307-358] [359-360]");
-        // 181 before partly hidden cylinders were reported and gaps bridged
-        assertThat(r.objects()).isEqualTo(163);
+        // 181 before partly hidden cylinders were reported and gaps bridged; 163 before the silhouette
+        // radius bounds, interior outliers and duplicate pieces (SegmentClassifier)
+        assertThat(r.objects()).isEqualTo(193);
+    }
+
+    @Test
+    void csailObjectsAtTheEdgeOfTheFieldOfViewAreFlaggedPartlyHidden() throws Exception {
+        CylinderDetector detector = new CylinderDetector(DetectorSettings.defaults());
+        ScanWorkspace ws = new ScanWorkspace();
+        int atEdge = 0;
+        try (CarmenLogReader reader = CarmenLogReader.open(SharedData.carmenLog("csail-corrected.log.gz"), (a, b) -> {
+            throw new AssertionError(a + ": " + b);
+        })) {
+            Optional<ScanRecord> next;
+            for (int scan = 0; (next = reader.next()).isPresent(); scan++) {
+                detector.detect(next.get().scan(), ws);
+                for (int k = 0; k < ws.objectCount(); k++) {
+                    if (ws.objectFirstIndex(k) == 0 || ws.objectLastIndex(k) == ws.readingCount() - 1) {
+                        atEdge++;
+                        assertThat(ws.objectPartlyHidden(k)).as("scan %d object %d", scan, k).isTrue();
+                    }
+                }
+            }
+        }
+        // scan 3 has one at beam 0
+        assertThat(atEdge).isPositive();
     }
 
     @Test

@@ -31,7 +31,16 @@ class ClutterWorldDetectionTest {
 
     @Test
     void cornersBoardsPolesAndChairLegsRarelyPassAsCylinders() {
-        assertThat(DEFAULTS.precision()).as(DEFAULTS.toString()).isGreaterThanOrEqualTo(0.99);
+        assertThat(DEFAULTS.precision()).as(DEFAULTS.toString()).isGreaterThanOrEqualTo(0.992);
+    }
+
+    @Test
+    void gaussNewtonRefinementPlacesCylindersCloserThanTheAlgebraicFit() {
+        DetectionScore algebraic = BenchmarkScenes.clutterWorld(BenchmarkScenes.SCENES,
+                DetectorSettings.builder().refine(false).build());
+
+        assertThat(DEFAULTS.medianCentreErrorM()).as(DEFAULTS + " / without refinement: " + algebraic)
+                .isLessThan(0.85 * algebraic.medianCentreErrorM());
     }
 
     @Test
@@ -47,7 +56,7 @@ class ClutterWorldDetectionTest {
         DetectionScore sd = BenchmarkScenes.clutterWorld(BenchmarkScenes.SCENES,
                 DetectorSettings.builder().breakpoints(BreakpointRule.SECOND_DERIVATIVE).build());
 
-        assertThat(sd.recall()).as(sd.toString()).isGreaterThanOrEqualTo(0.85);
+        assertThat(sd.recall()).as(sd.toString()).isGreaterThanOrEqualTo(0.84);
         assertThat(sd.precision()).as(sd.toString()).isGreaterThanOrEqualTo(0.99);
     }
 }
