@@ -134,6 +134,10 @@ final class SegmentClassifier {
                 int end = offLo >= offHi ? lo : hi;
                 int a = end == lo ? lo + 1 : lo;
                 int b = end == hi ? hi - 1 : hi;
+                if (CircleFitter.lineResidual(px, py, a, b) < settings.minLineResidualM(accuracy.sigmaM(mean(pr, a, b)))) {
+                    // a straight piece whose stray end reading alone made it look curved
+                    return SegmentVerdict.LINE_LIKE;
+                }
                 // (the corner test still applies to a trimmed segment that had enough readings for it)
                 SegmentVerdict trimmed = b - a + 1 >= settings.minPoints()
                         ? shape(ws, a, b, hiddenBefore, hiddenAfter, CORNER_MIN_POINTS - 1) : SegmentVerdict.TOO_FEW_POINTS;
@@ -234,10 +238,16 @@ final class SegmentClassifier {
         double sigma = accuracy.sigmaM(meanRange);
         double s2 = sigma * sigma;
         boolean bothFree = !hiddenBefore && !hiddenAfter;
+        double minLineResidual = settings.minLineResidualM(sigma);
+        if (chordResidual(qx, qy, count) < minLineResidual) {
+            // the line through the end points already fits this well, so the best line fits better:
+            // LINE_LIKE without the circle fit (a third of the segments that get this far, on real scans)
+            return SegmentVerdict.LINE_LIKE;
+        }
         if (!fitter.fitAlgebraicCircle(qx, qy, 0, count - 1)) {
             return SegmentVerdict.FIT_FAILED;
         }
-        if (fitter.lineResidual() < settings.minLineResidualM(sigma)) {
+        if (fitter.lineResidual() < minLineResidual) {
             // too straight for any circle to matter
             return SegmentVerdict.LINE_LIKE;
         }
@@ -267,10 +277,18 @@ final class SegmentClassifier {
             if (lowest > highest) {
                 return SegmentVerdict.RADIUS_OUT_OF_RANGE;
             }
+            // give up after the first pass when the algebraic circle is far worse than either bound it
+            // must meet: the residual bound, or a line's residual over the line ratio (refinement lowers
+            // the residual by a few percent on such arcs, never by half)
             fitter.refine(qx, qy, 0, count - 1, settings.refine() ? REFINE_ITERATIONS : 0,
-                    GIVE_UP_RESIDUALS * settings.maxResidualM(sigma));
+                    Math.min(GIVE_UP_RESIDUALS * settings.maxResidualM(sigma),
+                            2 * fitter.lineResidual() / settings.lineRatio()));
         }
         if (fitter.rms() > settings.maxResidualM(sigma)) {
+            if (!outliersCouldExplain(qx, qy, count, sigma)) {
+                // rejected either way, and too far over the bound for a mixed pixel to be trimmed
+                return SegmentVerdict.RESIDUAL_TOO_LARGE;
+            }
             if (count >= cornerMinPoints && cornerLike(qx, qy, count, s2)) {
                 // a corner's apex lies far off the circle too; it is no stray reading to leave out
                 return SegmentVerdict.CORNER_LIKE;
@@ -337,6 +355,7 @@ final class SegmentClassifier {
      * @return the number of readings left
      */
     private int dropInteriorOutliers(double[] qx, double[] qy, int count, double sigma) {
+        double giveUp = GIVE_UP_RESIDUALS * settings.maxResidualM(sigma);
         for (int dropped = 0; dropped < MAX_OUTLIERS && count - 1 >= settings.minPoints(); dropped++) {
             int worst = -1;
             double off = OUTLIER_SIGMAS * sigma;
@@ -356,10 +375,53 @@ final class SegmentClassifier {
             if (!fitter.fitAlgebraicCircle(qx, qy, 0, count - 1)) {
                 break;
             }
-            fitter.refine(qx, qy, 0, count - 1, settings.refine() ? REFINE_ITERATIONS : 0);
+            fitter.refine(qx, qy, 0, count - 1, settings.refine() ? REFINE_ITERATIONS : 0, giveUp);
         }
         fitted = count;
         return count;
+    }
+
+    /**
+     * Whether leaving out the {@link #MAX_OUTLIERS} (two) interior readings farthest off the fitter's
+     * circle could bring it near the residual bound: false when the other readings alone still leave
+     * more than the refinement's give-up factor times the bound (RMS), which no refit rescues.
+     */
+    private boolean outliersCouldExplain(double[] qx, double[] qy, int count, double sigma) {
+        double total = 0;
+        double worst1 = 0;
+        double worst2 = 0;
+        for (int i = 0; i < count; i++) {
+            double e = offCircle(qx[i], qy[i]);
+            double e2 = e * e;
+            total += e2;
+            if (i == 0 || i == count - 1) {
+                continue;
+            }
+            if (e2 > worst1) {
+                worst2 = worst1;
+                worst1 = e2;
+            } else if (e2 > worst2) {
+                worst2 = e2;
+            }
+        }
+        double giveUp = GIVE_UP_RESIDUALS * settings.maxResidualM(sigma);
+        return total - worst1 - worst2 <= giveUp * giveUp * (count - MAX_OUTLIERS);
+    }
+
+    /**
+     * RMS distance of {@code q[0..count-1]} from the line through the first and last point, m: never
+     * below the total-least-squares line's residual, which minimises it over all lines.
+     */
+    private static double chordResidual(double[] qx, double[] qy, int count) {
+        double ux = qx[count - 1] - qx[0];
+        double uy = qy[count - 1] - qy[0];
+        double length2 = ux * ux + uy * uy;
+        double sum = 0;
+        for (int i = 1; i < count - 1; i++) {
+            double cross = ux * (qy[i] - qy[0]) - uy * (qx[i] - qx[0]);
+            sum += cross * cross;
+        }
+        return Math.sqrt(sum / (length2 * count));
     }
 
     private static double squares(double rms, int count) {

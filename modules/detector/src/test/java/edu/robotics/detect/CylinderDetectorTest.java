@@ -177,10 +177,11 @@ class CylinderDetectorTest {
     }
 
     @Test
-    void noiseFreeStraightPieceCannotBeFitted() {
+    void noiseFreeStraightPieceIsLineLikeBeforeAnyFit() {
+        // (the algebraic fit would be singular on it: the chord test answers first)
         ScanWorkspace ws = detect(frontWall(3, 0.15));
 
-        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.FIT_FAILED);
+        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.LINE_LIKE);
     }
 
     @Test

@@ -99,7 +99,7 @@ class RealLogRegressionTest {
                 + " [287-292] [293-304] [305-306] [307-358] [359-360]");
         // 181 before partly hidden cylinders were reported and gaps bridged; 163 before the silhouette
         // radius bounds, interior outliers and duplicate pieces (SegmentClassifier)
-        assertThat(r.objects()).isEqualTo(193);
+        assertThat(r.objects()).isEqualTo(196);
     }
 
     @Test
