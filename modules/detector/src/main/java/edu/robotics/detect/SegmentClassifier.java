@@ -435,41 +435,39 @@ final class SegmentClassifier {
         return Math.abs(Math.sqrt(dx * dx + dy * dy) - fitter.radius());
     }
 
-    /**
-     * Whether what lies across the end {@code end} of a segment (direction -1: before it, +1: after
-     * it) can hide part of the object: the edge of the field of view, or the first valid reading within
-     * the bridge distance being closer. A missing reading alone hides nothing.
-     */
-    private boolean hiddenAcross(ScanWorkspace ws, int end, int direction) {
-        int reach = settings.bridgeBeams() + 1;
-        for (int k = 1; k <= reach; k++) {
-            int i = end + direction * k;
-            if (i < 0 || i >= ws.n) {
-                return true;
-            }
-            if (ws.valid[i]) {
-                return ws.range[i] < ws.range[end];
-            }
-        }
-        return false;
-    }
+    /** What lies across a segment's end: nothing that hides, a closer reading, or the field of view's edge. */
+    private static final int ACROSS_FREE = 0;
+    private static final int ACROSS_CLOSER = 1;
+    private static final int ACROSS_EDGE = 2;
 
     /**
-     * Whether nothing but missing readings (within the bridge distance) lies between the end
-     * {@code end} of a segment and the edge of the field of view, in {@code direction}.
+     * What lies across the end {@code end} of a segment (direction -1: before it, +1: after it) within
+     * the bridge distance: the edge of the field of view ({@link #ACROSS_EDGE}), a first valid reading
+     * that is closer ({@link #ACROSS_CLOSER}), or neither ({@link #ACROSS_FREE}; a missing reading
+     * alone hides nothing).
      */
-    private boolean reachesEdge(ScanWorkspace ws, int end, int direction) {
+    private int across(ScanWorkspace ws, int end, int direction) {
         int reach = settings.bridgeBeams() + 1;
         for (int k = 1; k <= reach; k++) {
             int i = end + direction * k;
             if (i < 0 || i >= ws.n) {
-                return true;
+                return ACROSS_EDGE;
             }
             if (ws.valid[i]) {
-                return false;
+                return ws.range[i] < ws.range[end] ? ACROSS_CLOSER : ACROSS_FREE;
             }
         }
-        return false;
+        return ACROSS_FREE;
+    }
+
+    /** Whether what lies across a segment's end can hide part of the object (a closer reading or the edge). */
+    private boolean hiddenAcross(ScanWorkspace ws, int end, int direction) {
+        return across(ws, end, direction) != ACROSS_FREE;
+    }
+
+    /** Whether nothing but missing readings lies between a segment's end and the edge of the field of view. */
+    private boolean reachesEdge(ScanWorkspace ws, int end, int direction) {
+        return across(ws, end, direction) == ACROSS_EDGE;
     }
 
     /**
