@@ -5,7 +5,7 @@ import java.util.Objects;
 
 /**
  * The paper's laser object detector, as a pure algorithm over a {@link ScanWorkspace}. One scan goes
- * through these stages, in this order (each is one method below):
+ * through these stages, in this order (each is one method below, or a class of its own):
  * <ol>
  *   <li>{@link #project points}: Cartesian point of every valid reading, and the second derivative
  *       {@code r[i+1] + r[i-1] - 2 r[i]} over valid neighbours (paper eq. 4). A per-beam pose
@@ -20,12 +20,15 @@ import java.util.Objects;
  *       Euclidean form or the paper's second-derivative form), segments between them; up to
  *       {@link DetectorSettings#bridgeBeams()} missing or repaired readings are bridged when the readings
  *       on both sides pass the test across the gap, more always break;</li>
- *   <li>{@link #classify classification} per segment: point count and chord gates; a centred-and-scaled
- *       algebraic circle fit refined by Gauss-Newton (or a fixed-radius fit); mixed pixels at the
- *       segment's ends (readings between a foreground and a background surface) trimmed and the circle
- *       fitted again; radius, residual, convex towards the sensor, clearly better than a line, not a
- *       corner of two straight pieces; and visibility: a cylinder partly hidden by a closer object or
- *       the field-of-view edge is reported flagged, with the fraction of its silhouette seen.</li>
+ *   <li>classification per segment ({@link SegmentClassifier}): point count and chord gates; a
+ *       centred-and-scaled algebraic circle fit refined by Gauss-Newton (or a fixed-radius fit), the
+ *       radius bounded by the silhouette too; interior outliers left out; mixed pixels at the segment's
+ *       ends (readings between a foreground and a background surface) trimmed and the circle fitted
+ *       again; radius, residual, convex towards the sensor, clearly better than a line, not a corner of
+ *       two straight pieces; and visibility: a cylinder partly hidden by a closer object or the
+ *       field-of-view edge is reported flagged, with the fraction of its silhouette seen;</li>
+ *   <li>{@link #dropDuplicates duplicates}: of two overlapping circles (one cylinder in two pieces)
+ *       only the one fitted to more readings is kept.</li>
  * </ol>
  * The reported position is the fitted centre, never the point centroid (which lies about 0.8 R in
  * front of the axis). {@link #detect} allocates nothing once the workspace is sized.
