@@ -327,6 +327,43 @@ class CylinderDetectorTest {
     }
 
     @Test
+    void strayReadingInsideAnArcIsLeftOutOfTheFit() {
+        // 8 cm behind the surface: too little for the breakpoint test at 2 m (about 12 cm), too much
+        // for the residual bound with it in the fit
+        IntToDoubleFunction clean = cylinder(2, 0, 0.15);
+        IntToDoubleFunction stray = i -> i == 180 ? clean.applyAsDouble(i) + 0.08 : clean.applyAsDouble(i);
+
+        ScanWorkspace ws = detect(stray);
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectPoints(0)).isEqualTo(ws.objectLastFittedBeam(0) - ws.objectFirstFittedBeam(0));
+        assertThat(Math.hypot(ws.objectXM(0) - 2, ws.objectYM(0))).isLessThan(1e-3);
+    }
+
+    @Test
+    void overlappingCirclesAreOneCylinderReportedOnce() {
+        ScanWorkspace ws = new ScanWorkspace(361);
+        ws.load(new double[] {1, 1, 1}, null, 3, 0, 0.01, 10);
+        ws.objectCount = 2;
+        ws.objectX[0] = 2.00;
+        ws.objectY[0] = 0;
+        ws.objectRadius[0] = 0.15;
+        ws.objectPoints[0] = 6;
+        ws.objectSegment[0] = 0;
+        ws.objectX[1] = 2.05;
+        ws.objectY[1] = 0.1;
+        ws.objectRadius[1] = 0.15;
+        ws.objectPoints[1] = 9;
+        ws.objectSegment[1] = 1;
+
+        CylinderDetector.dropDuplicates(ws);
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectXM(0)).isEqualTo(2.05);
+        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.DUPLICATE);
+    }
+
+    @Test
     void fixedRadiusModeReportsTheKnownRadius() {
         CylinderDetector fixed = new CylinderDetector(DetectorSettings.builder().fixedRadiusM(0.15).build());
 
