@@ -6,7 +6,6 @@ import edu.robotics.io.driver.LinkEffects;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.HashSet;
-import java.util.HexFormat;
 import java.util.List;
 import java.util.PriorityQueue;
 import java.util.Set;
@@ -50,12 +49,25 @@ final class DriverBench implements LinkEffects, Lms200Driver.Listener {
     final List<Integer> baudChanges = new ArrayList<>();
     final List<LaserRangeScanData> scans = new ArrayList<>();
     final List<MeasuredValues> values = new ArrayList<>();
+    final List<MeanSubrangeValues> means = new ArrayList<>();
     final List<String> states = new ArrayList<>();
     final List<String> warnings = new ArrayList<>();
     int linkCloses;
 
     DriverBench(Lms200Settings settings) {
         driver = new Lms200Driver(settings, this, this);
+    }
+
+    /** A bench whose driver streams over a TCP-like link (no baud) from a scanner at 38400 Bd: its first scan came. */
+    static DriverBench streamingOverTcp() {
+        DriverBench b = new DriverBench(Lms200Settings.defaults());
+        b.serial = false;
+        b.device.baud = 38400;
+        b.start();
+        if (!b.runUntil(() -> b.scans.size() >= 1, Duration.ofSeconds(10))) {
+            throw new AssertionError("the driver did not stream within 10 s of simulated time: " + b.states);
+        }
+        return b;
     }
 
     long now() {
@@ -123,7 +135,7 @@ final class DriverBench implements LinkEffects, Lms200Driver.Listener {
             bytes = garble(chunk, sentAtBaud);
         }
         for (byte b : bytes) {
-            if (b == Telegram.NAK && bytes == chunk && chunk.length == 1) {
+            if (b == 0x15 && bytes == chunk && chunk.length == 1) {
                 nakTimes.add(now());
             }
         }
@@ -173,8 +185,11 @@ final class DriverBench implements LinkEffects, Lms200Driver.Listener {
         if (!linkOpen) {
             return;
         }
-        Telegram t = Telegram.parse(frame);
-        written.add(HexFormat.ofDelimiter(" ").withUpperCase().formatHex(t.payload()));
+        byte[] payload = SpecFrames.payloadOf(frame);
+        if (payload == null) {
+            throw new AssertionError("the driver wrote a malformed frame: " + SpecFrames.hex(frame));
+        }
+        written.add(SpecFrames.hex(payload));
         writeTimes.add(now());
         int baud = serial ? hostBaud : device.baud;
         long arrival = now() + BaudRate.wireNanos(frame.length, serial ? hostBaud : 38400);
@@ -208,6 +223,11 @@ final class DriverBench implements LinkEffects, Lms200Driver.Listener {
     public void scan(MeasuredValues v, long frameEndNanos, int frameBytes, int wireBaud) {
         values.add(v);
         scans.add(converter.convert(v, frameEndNanos, frameBytes, wireBaud, scans.size()));
+    }
+
+    @Override
+    public void meanValues(MeanSubrangeValues v, long frameEndNanos) {
+        means.add(v);
     }
 
     @Override

@@ -6,28 +6,50 @@ import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.BiConsumer;
 import org.slf4j.Logger;
 
 /**
  * The worker threads of one module or device. A worker that throws is reported with its owner's
- * name and restarted after a back-off that doubles from 100 ms to 10 s (reset after a minute of
- * healthy running); all of them stop when the owner closes.
+ * name and restarted after a back-off that doubles from 100 ms to 10 s, and starts again from 100 ms
+ * once the worker has run healthily for a while ({@link RestartPolicy}); all of them stop when the
+ * owner closes. A worker that fails with a {@link VirtualMachineError} (out of memory, not a stack
+ * overflow) is not restarted: its owner's fatal handler hears of it (a module is marked FAILED, a
+ * device's or the runtime's failure stops the system).
  */
 final class WorkerSet implements Workers {
-    private static final Duration FIRST_BACKOFF = Duration.ofMillis(100);
-    private static final Duration MAX_BACKOFF = Duration.ofSeconds(10);
-    private static final Duration HEALTHY_RUN = Duration.ofMinutes(1);
-
     private final String owner;
     private final Scheduler scheduler;
     private final Logger log;
     private final List<WorkerThread> threads = new CopyOnWriteArrayList<>();
+    private final ThreadGroup group;
+    private final BiConsumer<String, Throwable> onFatal;
     private volatile boolean closed;
 
     WorkerSet(String owner, Scheduler scheduler, Logger log) {
+        this(owner, scheduler, log, null, null);
+    }
+
+    /**
+     * @param group   the group of the worker threads, or null for that of the thread starting them
+     * @param onFatal told (worker name, error) of a worker that failed with a VirtualMachineError; null: logged only
+     */
+    WorkerSet(String owner, Scheduler scheduler, Logger log, ThreadGroup group, BiConsumer<String, Throwable> onFatal) {
         this.owner = owner;
         this.scheduler = scheduler;
         this.log = log;
+        this.group = group;
+        this.onFatal = onFatal;
+    }
+
+    /** Whether {@code t} is one of these workers' threads. */
+    boolean owns(Thread t) {
+        for (WorkerThread w : threads) {
+            if (w.thread == t) {
+                return true;
+            }
+        }
+        return false;
     }
 
     @Override
@@ -62,6 +84,11 @@ final class WorkerSet implements Workers {
         return threads.size();
     }
 
+    /** The ids of the worker threads still running, for CPU-time accounting. */
+    long[] threadIds() {
+        return threads.stream().filter(t -> t.thread.isAlive()).mapToLong(t -> t.thread.getId()).toArray();
+    }
+
     private final class WorkerThread implements WorkerHandle, WorkerControl {
         final Thread thread;
         final Worker worker;
@@ -70,14 +97,14 @@ final class WorkerSet implements Workers {
 
         WorkerThread(String name, Worker worker) {
             this.worker = worker;
-            this.thread = new Thread(this::loop, "worker " + name);
+            this.thread = new Thread(group, this::loop, "worker " + name);
             thread.setDaemon(true);
         }
 
         private void loop() {
-            Duration backoff = FIRST_BACKOFF;
+            RestartPolicy policy = new RestartPolicy(Integer.MAX_VALUE); // a worker is never given up
             while (!stopRequested) {
-                long started = scheduler.clock().nanos();
+                Duration backoff;
                 try {
                     worker.run(this);
                     return;
@@ -85,17 +112,20 @@ final class WorkerSet implements Workers {
                     if (stopRequested) {
                         return;
                     }
-                    log.warn("worker {} was interrupted; restarting it", thread.getName());
+                    backoff = policy.onFailure(scheduler.clock().nanos()).orElseThrow();
+                    log.warn("worker {} was interrupted; restarting it in {} ms", thread.getName(), backoff.toMillis());
                 } catch (Throwable e) {
                     if (stopRequested) {
                         return;
                     }
                     if (e instanceof VirtualMachineError && !(e instanceof StackOverflowError)) {
-                        throw (VirtualMachineError) e;
+                        log.error("worker {} failed with {}; not restarting it", thread.getName(), e.toString(), e);
+                        if (onFatal != null) {
+                            onFatal.accept(thread.getName(), e);
+                        }
+                        return;
                     }
-                    if (scheduler.clock().nanos() - started > HEALTHY_RUN.toNanos()) {
-                        backoff = FIRST_BACKOFF;
-                    }
+                    backoff = policy.onFailure(scheduler.clock().nanos()).orElseThrow();
                     long n = restarts.incrementAndGet();
                     log.error("worker {} failed (restart {}), restarting in {} ms: {}", thread.getName(), n,
                             backoff.toMillis(), e.toString(), e);
@@ -105,7 +135,6 @@ final class WorkerSet implements Workers {
                 } catch (InterruptedException e) {
                     return;
                 }
-                backoff = backoff.multipliedBy(2).compareTo(MAX_BACKOFF) > 0 ? MAX_BACKOFF : backoff.multipliedBy(2);
             }
         }
 

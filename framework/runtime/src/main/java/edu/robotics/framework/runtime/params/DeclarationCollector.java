@@ -3,6 +3,7 @@ package edu.robotics.framework.runtime.params;
 import edu.robotics.framework.ParameterDeclarations;
 import edu.robotics.framework.ParameterSpec;
 import edu.robotics.framework.ParameterType;
+import edu.robotics.framework.ValueCheck;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -15,7 +16,10 @@ import java.util.Map;
 public final class DeclarationCollector implements ParameterDeclarations {
     private final String namespace;
     private final Map<String, ParameterSpec> specs = new LinkedHashMap<>();
+    private final Map<String, ValueCheck> checks = new LinkedHashMap<>();
     private final List<String> problems = new ArrayList<>();
+    /** The full key of the last declaration, for {@link #live()}; null before the first or after a bad one. */
+    private String last;
 
     /** @param namespace the prefix for relative keys: the module's simple class name */
     public DeclarationCollector(String namespace) {
@@ -29,6 +33,7 @@ public final class DeclarationCollector implements ParameterDeclarations {
 
     private ParameterDeclarations add(String key, ParameterType type, String def, boolean required, double min,
                                       double max, boolean minExclusive, List<String> choices, String description) {
+        last = null;
         if (key == null || key.isBlank() || key.startsWith(".") || key.endsWith(".")) {
             problems.add("malformed parameter key '" + key + "'");
             return this;
@@ -49,7 +54,23 @@ public final class DeclarationCollector implements ParameterDeclarations {
         ParameterSpec old = specs.putIfAbsent(full, spec);
         if (old != null && old.type() != type) {
             problems.add("parameter " + full + " declared twice with different types");
+            return this;
         }
+        last = full;
+        return this;
+    }
+
+    @Override
+    public ParameterDeclarations live() {
+        if (last == null) {
+            problems.add("live() must follow the declaration of a parameter");
+            return this;
+        }
+        if (!last.startsWith(namespace + ".") || last.indexOf('.', namespace.length() + 1) >= 0) {
+            problems.add("parameter " + last + " cannot be live: only a module's own keys (without a dot) can");
+            return this;
+        }
+        specs.computeIfPresent(last, (k, s) -> s.asLive());
         return this;
     }
 
@@ -100,6 +121,33 @@ public final class DeclarationCollector implements ParameterDeclarations {
             return this;
         }
         return add(key, ParameterType.CHOICE, defaultValue, false, 0, 0, false, choices, description);
+    }
+
+    @Override
+    public ParameterDeclarations check(String key, ValueCheck check) {
+        String full = fullKey(namespace, key);
+        ParameterSpec spec = specs.get(full);
+        if (spec == null) {
+            problems.add("check for parameter " + full + ", which is not declared (declare it first)");
+            return this;
+        }
+        if (spec.defaultValue() != null) {
+            String invalid = check.problem(spec.defaultValue().strip());
+            if (invalid != null) {
+                problems.add("default of " + full + " is invalid: " + invalid);
+                return this;
+            }
+        }
+        checks.merge(full, check, (a, b) -> v -> {
+            String first = a.problem(v);
+            return first != null ? first : b.problem(v);
+        });
+        return this;
+    }
+
+    /** The checks beyond the type, by full key. */
+    public Map<String, ValueCheck> checks() {
+        return checks;
     }
 
     /** The declarations, by full key, in declaration order. */
