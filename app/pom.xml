@@ -65,6 +65,11 @@
       <artifactId>robot-replay</artifactId>
     </dependency>
     <dependency>
+      <!-- ICollaborationSpace=edu.robotics.MqttSpace and robot.jar space -->
+      <groupId>edu.robotics</groupId>
+      <artifactId>robot-space-mqtt</artifactId>
+    </dependency>
+    <dependency>
       <groupId>edu.robotics</groupId>
       <artifactId>robot-live</artifactId>
     </dependency>

@@ -124,6 +124,16 @@ public final class DeclarationCollector implements ParameterDeclarations {
     }
 
     @Override
+    public ParameterDeclarations path(String key, String defaultValue, String description) {
+        return add(key, ParameterType.PATH, defaultValue, false, 0, 0, false, List.of(), description);
+    }
+
+    @Override
+    public ParameterDeclarations requiredPath(String key, String description) {
+        return add(key, ParameterType.PATH, null, true, 0, 0, false, List.of(), description);
+    }
+
+    @Override
     public ParameterDeclarations check(String key, ValueCheck check) {
         String full = fullKey(namespace, key);
         ParameterSpec spec = specs.get(full);
