@@ -177,10 +177,11 @@ class CylinderDetectorTest {
     }
 
     @Test
-    void noiseFreeStraightPieceCannotBeFitted() {
+    void noiseFreeStraightPieceIsLineLikeBeforeAnyFit() {
+        // (the algebraic fit would be singular on it: the chord test answers first)
         ScanWorkspace ws = detect(frontWall(3, 0.15));
 
-        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.FIT_FAILED);
+        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.LINE_LIKE);
     }
 
     @Test
@@ -301,6 +302,65 @@ class CylinderDetectorTest {
         assertThat(ws.objectCount()).isEqualTo(1);
         assertThat(ws.objectPartlyHidden(0)).isTrue();
         assertThat(ws.objectVisibleFraction(0)).isBetween(0.55, 0.8);
+    }
+
+    @Test
+    void cylinderReachingTheEdgeOfTheFieldOfViewIsFlaggedPartlyHidden() {
+        // the silhouette ends a third of a step beyond -90 deg: its fit barely passes beam 0, yet the
+        // scan cannot tell whether more of the object lies beyond the edge
+        double bearing = -Math.PI / 2 + Math.asin(0.15 / 2) - ScanFixtures.LMS_STEP / 3;
+        ScanWorkspace ws = detect(cylinder(2 * Math.cos(bearing), 2 * Math.sin(bearing), 0.15));
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectFirstIndex(0)).isZero();
+        assertThat(ws.objectPartlyHidden(0)).isTrue();
+    }
+
+    @Test
+    void cylinderReachingTheFarEdgeOfTheFieldOfViewIsFlaggedPartlyHidden() {
+        double bearing = Math.PI / 2 - Math.asin(0.15 / 2) + ScanFixtures.LMS_STEP / 3;
+        ScanWorkspace ws = detect(cylinder(2 * Math.cos(bearing), 2 * Math.sin(bearing), 0.15));
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectLastIndex(0)).isEqualTo(360);
+        assertThat(ws.objectPartlyHidden(0)).isTrue();
+    }
+
+    @Test
+    void strayReadingInsideAnArcIsLeftOutOfTheFit() {
+        // 8 cm behind the surface: too little for the breakpoint test at 2 m (about 12 cm), too much
+        // for the residual bound with it in the fit
+        IntToDoubleFunction clean = cylinder(2, 0, 0.15);
+        IntToDoubleFunction stray = i -> i == 180 ? clean.applyAsDouble(i) + 0.08 : clean.applyAsDouble(i);
+
+        ScanWorkspace ws = detect(stray);
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectPoints(0)).isEqualTo(ws.objectLastFittedBeam(0) - ws.objectFirstFittedBeam(0));
+        assertThat(Math.hypot(ws.objectXM(0) - 2, ws.objectYM(0))).isLessThan(1e-3);
+    }
+
+    @Test
+    void overlappingCirclesAreOneCylinderReportedOnce() {
+        ScanWorkspace ws = new ScanWorkspace(361);
+        ws.load(new double[] {1, 1, 1}, null, 3, 0, 0.01, 10);
+        ws.objectCount = 2;
+        ws.objectX[0] = 2.00;
+        ws.objectY[0] = 0;
+        ws.objectRadius[0] = 0.15;
+        ws.objectPoints[0] = 6;
+        ws.objectSegment[0] = 0;
+        ws.objectX[1] = 2.05;
+        ws.objectY[1] = 0.1;
+        ws.objectRadius[1] = 0.15;
+        ws.objectPoints[1] = 9;
+        ws.objectSegment[1] = 1;
+
+        CylinderDetector.dropDuplicates(ws);
+
+        assertThat(ws.objectCount()).isEqualTo(1);
+        assertThat(ws.objectXM(0)).isEqualTo(2.05);
+        assertThat(ws.segmentVerdict(0)).isEqualTo(SegmentVerdict.DUPLICATE);
     }
 
     @Test
