@@ -96,10 +96,15 @@ public final class ChannelCatalogue {
     public static final String LANDMARK_SCENE_TOPIC = "scene/landmarks";
     /** The path the robot drove ({@code robot/pose}) as a line strip in the world frame (foxglove format). */
     public static final String TRAJECTORY_SCENE_TOPIC = "scene/trajectory";
-    /** A new trajectory point once the robot moved this far from the last one, m. */
+    /** A new trajectory point once the robot moved this far from the last one, m (at first; see below). */
     static final double TRAJECTORY_STEP_M = 0.05;
-    /** The trajectory keeps at most this many points (the oldest half goes when it is full). */
-    static final int TRAJECTORY_POINTS = 4000;
+    /**
+     * The trajectory keeps at most this many points: when it is full every second point goes and the
+     * step doubles, so the whole path stays drawn, at a coarser spacing the longer it is, and a scene
+     * message never grows beyond about 20 KB (one a second, in the recording and to every viewer; an
+     * hour's soak showed the recording's rate doubling over half an hour with a path of 4000 points).
+     */
+    static final int TRAJECTORY_POINTS = 1000;
     /** The trajectory scene is written at most once per this much log time. */
     static final long TRAJECTORY_PERIOD_NANOS = 1_000_000_000L;
 
@@ -252,6 +257,7 @@ public final class ChannelCatalogue {
     private final Map<String, Pose2D> mounts = new HashMap<>();
     private final double[] pathX = new double[TRAJECTORY_POINTS];
     private final double[] pathY = new double[TRAJECTORY_POINTS];
+    private double pathStepM = TRAJECTORY_STEP_M;
     private int pathPoints;
     private long lastTrajectoryNanos = Long.MIN_VALUE;
 
@@ -503,13 +509,18 @@ public final class ChannelCatalogue {
         double x = pose.xMm() / 1000;
         double y = pose.yMm() / 1000;
         boolean moved = pathPoints == 0
-                || Math.hypot(x - pathX[pathPoints - 1], y - pathY[pathPoints - 1]) >= TRAJECTORY_STEP_M;
+                || Math.hypot(x - pathX[pathPoints - 1], y - pathY[pathPoints - 1]) >= pathStepM;
         if (moved) {
             if (pathPoints == TRAJECTORY_POINTS) {
-                int keep = TRAJECTORY_POINTS / 2;
-                System.arraycopy(pathX, TRAJECTORY_POINTS - keep, pathX, 0, keep);
-                System.arraycopy(pathY, TRAJECTORY_POINTS - keep, pathY, 0, keep);
-                pathPoints = keep;
+                // thin the whole path rather than forget its start: keep points 0, 2, 4, ...
+                int kept = 0;
+                for (int i = 0; i < pathPoints; i += 2) {
+                    pathX[kept] = pathX[i];
+                    pathY[kept] = pathY[i];
+                    kept++;
+                }
+                pathPoints = kept;
+                pathStepM *= 2;
             }
             pathX[pathPoints] = x;
             pathY[pathPoints] = y;

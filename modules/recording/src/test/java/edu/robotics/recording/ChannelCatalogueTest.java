@@ -63,6 +63,26 @@ class ChannelCatalogueTest {
     }
 
     @Test
+    void aLongPathIsThinnedNotCutSoTheSceneStaysBoundedAndStillStartsWhereTheRobotStarted() throws Exception {
+        JsonNode last = null;
+        int most = 0;
+        // 20 km at 5 cm a step, a pose every second of log time: twenty times the points the scene keeps
+        for (int i = 0; i <= 20 * ChannelCatalogue.TRAJECTORY_POINTS; i++) {
+            for (ChannelCatalogue.Message m : catalogue.translate(post(Pose2D.ROBOT_POSE, new Pose2D(i * 50.0, 0, 0),
+                    i * 1_000_000_000L))) {
+                if (m.channel().topic().equals(ChannelCatalogue.TRAJECTORY_SCENE_TOPIC)) {
+                    last = JSON.readTree(m.data()).get("entities").get(0).get("lines").get(0).get("points");
+                    most = Math.max(most, last.size());
+                }
+            }
+        }
+        assertThat(most).isLessThanOrEqualTo(ChannelCatalogue.TRAJECTORY_POINTS);
+        assertThat(last.get(0).get("x").asDouble()).as("the start is still drawn").isEqualTo(0.0);
+        assertThat(last.get(last.size() - 1).get("x").asDouble()).as("up to the robot")
+                .isGreaterThan(20 * ChannelCatalogue.TRAJECTORY_POINTS * 0.05 - 2);
+    }
+
+    @Test
     void withALocaliserThePathIsTheCorrectedPosesAndTheLandmarksAreInTheMap() throws Exception {
         ChannelCatalogue localised = new ChannelCatalogue(ChannelCatalogue.Settings.DEFAULT.withLocalised(true), 0);
         List<String> scenesFromOdometry = new ArrayList<>();
