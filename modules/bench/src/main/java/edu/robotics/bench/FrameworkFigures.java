@@ -48,6 +48,7 @@ public final class FrameworkFigures implements FigureSource {
         out.add(new Figure("dcs_latest_per_s", JmhRuns.score(JmhRuns.options(DcsBenchmark.class, "latest", quick)),
                 "ops/s"));
         out.addAll(listenerLatency(quick ? 2_000 : 20_000));
+        out.addAll(listenerLatencyUnderLoad(quick ? 1_000 : 10_000));
         out.addAll(platformJitter(quick ? 200 : 3_000));
         out.add(jitter(quick ? 200 : 3_000));
         out.add(new Figure("sensor_missed_periods_at_100hz", lastMissedTicks, "periods"));
@@ -118,11 +119,14 @@ public final class FrameworkFigures implements FigureSource {
         }
     }
 
-    private static RobotSystem system(IModule extra) throws Exception {
+    private static RobotSystem system(IModule... extra) throws Exception {
         List<ModuleSpec> specs = new ArrayList<>();
-        for (IModule m : new IModule[] {new DCS(), new DfltExecutor(), new DfltArbiter(), extra}) {
-            specs.add(new ModuleSpec(ModuleType.of(m).orElseThrow(), m.getClass().getSimpleName(), m, "bench",
-                    Optional.empty()));
+        List<IModule> all = new ArrayList<>(List.of(new DCS(), new DfltExecutor(), new DfltArbiter()));
+        all.addAll(List.of(extra));
+        int n = 0;
+        for (IModule m : all) {
+            String name = m.getClass().getSimpleName() + (n++ < 3 ? "" : "#" + n);
+            specs.add(new ModuleSpec(ModuleType.of(m).orElseThrow(), name, m, "bench", Optional.empty()));
         }
         SystemPlan plan = new SystemAssembler().planFor("bench", specs,
                 List.of(new edu.robotics.framework.runtime.config.ConfigFile.ParameterLine(1, "status.period_s", "0")));
@@ -151,6 +155,62 @@ public final class FrameworkFigures implements FigureSource {
         Percentiles p = new Percentiles(steady, steady.length);
         return List.of(new Figure("dcs_post_to_listener_p50_us", p.at(50) / 1000.0, "us"),
                 new Figure("dcs_post_to_listener_p99_us", p.at(99) / 1000.0, "us"));
+    }
+
+    /** Posters and listeners of the figure under load. */
+    static final int LOAD_POSTERS = 4;
+    static final int LOAD_LISTENERS = 4;
+
+    /**
+     * The same latency with {@value #LOAD_POSTERS} threads posting at once, each a post every 200 us
+     * (20,000 posts/s in all), and {@value #LOAD_LISTENERS} listener modules each receiving every post
+     * on its own thread (80,000 deliveries/s): p50, p99 and the maximum over all deliveries.
+     */
+    private List<Figure> listenerLatencyUnderLoad(int postsPerPoster) throws Exception {
+        int deliveries = postsPerPoster * LOAD_POSTERS;
+        PingListener[] listeners = new PingListener[LOAD_LISTENERS];
+        for (int i = 0; i < listeners.length; i++) {
+            listeners[i] = new PingListener(deliveries);
+        }
+        RobotSystem sys = system(listeners);
+        sys.start();
+        try {
+            List<Thread> posters = new ArrayList<>();
+            for (int t = 0; t < LOAD_POSTERS; t++) {
+                String source = "bench-poster-" + t;
+                Thread poster = new Thread(() -> {
+                    for (int i = 0; i < postsPerPoster; i++) {
+                        sys.space().post(source, PING, System.nanoTime());
+                        LockSupport.parkNanos(200_000);
+                    }
+                }, source);
+                posters.add(poster);
+                poster.start();
+            }
+            for (Thread poster : posters) {
+                poster.join();
+            }
+            for (PingListener l : listeners) {
+                if (!l.done.await(60, TimeUnit.SECONDS)) {
+                    throw new IllegalStateException("a listener got only " + l.count + " of " + deliveries + " posts");
+                }
+            }
+        } finally {
+            sys.stop();
+        }
+        // the first tenth of each listener's deliveries is JIT warm-up
+        int skip = deliveries / 10;
+        long[] steady = new long[(deliveries - skip) * LOAD_LISTENERS];
+        int k = 0;
+        for (PingListener l : listeners) {
+            System.arraycopy(l.latencies, skip, steady, k, deliveries - skip);
+            k += deliveries - skip;
+        }
+        Percentiles p = new Percentiles(steady, steady.length);
+        long max = java.util.Arrays.stream(steady).max().orElse(0);
+        return List.of(new Figure("dcs_post_to_listener_loaded_p50_us", p.at(50) / 1000.0, "us"),
+                new Figure("dcs_post_to_listener_loaded_p99_us", p.at(99) / 1000.0, "us"),
+                new Figure("dcs_post_to_listener_loaded_max_us", max / 1000.0, "us"));
     }
 
     private Figure jitter(int n) throws Exception {

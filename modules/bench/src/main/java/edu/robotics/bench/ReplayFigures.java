@@ -25,7 +25,21 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Optional;
 import java.util.Random;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+import edu.robotics.DCS;
+import edu.robotics.DfltArbiter;
+import edu.robotics.DfltExecutor;
+import edu.robotics.framework.IModule;
+import edu.robotics.framework.runtime.ModuleSpec;
+import edu.robotics.framework.runtime.ModuleType;
+import edu.robotics.framework.runtime.RobotSystem;
+import edu.robotics.framework.runtime.SystemAssembler;
+import edu.robotics.framework.runtime.SystemPlan;
+import edu.robotics.framework.runtime.config.ConfigFile;
+import edu.robotics.framework.runtime.schedule.ThreadScheduler;
 
 /**
  * The replay path's figure, measured directly: {@code replay_scans_per_s}, scans per second of wall
@@ -76,10 +90,75 @@ public final class ReplayFigures implements FigureSource {
                 String name = encoding == ChannelCatalogue.Encoding.PROTOBUF ? "replay_scans_per_s"
                         : "replay_json_scans_per_s";
                 out.add(new Figure(name, measured[measured.length / 2], "scans/s"));
+                if (encoding == ChannelCatalogue.Encoding.PROTOBUF) {
+                    out.addAll(threaded(file, scans));
+                }
             }
             return out;
         } finally {
             Files.deleteIfExists(file);
+        }
+    }
+
+    /**
+     * {@code replay_threaded_scans_per_s}: the same replay on the threaded runtime (every module on its
+     * own thread, the system clock, ScanReplay at speed 0 with its shortest tick, 0.1 ms, so at most
+     * 10,000 scans a second are offered), scans ObjectSensor processed per second of wall time, the
+     * median of three after two warm-ups; and {@code replay_threaded_skipped_pct}, the share of the
+     * offered scans ObjectSensor did not get to (it takes the latest scan, as it does from a laser, so
+     * a detector slower than the offer skips scans rather than queueing them).
+     */
+    private static List<Figure> threaded(Path file, int scans) throws Exception {
+        double[] rates = new double[WARMUPS + RUNS];
+        double[] skipped = new double[WARMUPS + RUNS];
+        for (int r = 0; r < rates.length; r++) {
+            long[] result = replayThreaded(file);
+            rates[r] = result[0] / (result[1] / 1e9);
+            skipped[r] = 100.0 * (scans - result[0]) / scans;
+        }
+        double[] measured = Arrays.copyOfRange(rates, WARMUPS, rates.length);
+        double[] skips = Arrays.copyOfRange(skipped, WARMUPS, skipped.length);
+        Arrays.sort(measured);
+        Arrays.sort(skips);
+        return List.of(new Figure("replay_threaded_scans_per_s", measured[measured.length / 2], "scans/s"),
+                new Figure("replay_threaded_skipped_pct", skips[skips.length / 2], "%"));
+    }
+
+    /** Replays the file on the threaded runtime; returns {scans ObjectSensor processed, wall nanoseconds}. */
+    static long[] replayThreaded(Path file) throws Exception {
+        List<ModuleSpec> specs = new ArrayList<>();
+        for (IModule m : new IModule[] {new DCS(), new DfltExecutor(), new DfltArbiter(), new ScanReplay(),
+                new ObjectSensor(), new ObjectAdvisor()}) {
+            specs.add(new ModuleSpec(ModuleType.of(m).orElseThrow(), m.getClass().getSimpleName(), m, "bench",
+                    Optional.empty()));
+        }
+        List<ConfigFile.ParameterLine> lines = List.of(
+                new ConfigFile.ParameterLine(1, "ScanReplay.file", file.toString()),
+                new ConfigFile.ParameterLine(2, "ScanReplay.speed", "0"),
+                new ConfigFile.ParameterLine(3, "ScanReplay.tick_ms", "0.1"),
+                new ConfigFile.ParameterLine(4, "control.rate_hz", "100"),
+                new ConfigFile.ParameterLine(5, "status.period_s", "0"));
+        SystemPlan plan = new SystemAssembler().planFor("bench", specs, lines);
+        RobotSystem sys = new RobotSystem(plan, new ThreadScheduler());
+        sys.provideActuator(Resource.DRIVE, DriveActuator.class, new IdleDrive());
+        AtomicLong processed = new AtomicLong();
+        sys.space().subscribe(MapVectors.KEY.name(), p -> processed.incrementAndGet());
+        long t0 = System.nanoTime();
+        sys.start();
+        try {
+            long deadline = t0 + TimeUnit.MINUTES.toNanos(5);
+            while (sys.space().latest(ScanReplay.HEALTH).map(p -> p.value().connected()).orElse(true)) {
+                if (System.nanoTime() > deadline) {
+                    throw new IllegalStateException("the threaded replay did not finish within 5 minutes");
+                }
+                Thread.sleep(5);
+            }
+            long wall = System.nanoTime() - t0;
+            // the last scans may still be in ObjectSensor's hands
+            Thread.sleep(50);
+            return new long[] {processed.get(), wall};
+        } finally {
+            sys.stop();
         }
     }
 

@@ -240,6 +240,8 @@ class MqttSpaceMosquittoTest {
         b.post(Pose2D.ROBOT_POSE, new Pose2D(1, 2, 0));
         a.awaitUntil(() -> a.sys.latest(RobotPresence.key("bravo")).map(RobotPresence::live).orElse(false),
                 "alpha hears bravo");
+        // bravo's presence (sent when it connected) and its pose are on different topics: wait for both
+        a.awaitUntil(() -> a.remote("bravo", Pose2D.ROBOT_POSE).isPresent(), "alpha has bravo's pose");
         // bravo's clock stands still, so it sends no heartbeat; alpha's moves on past the 3 s timeout
         a.sys.advance(Duration.ofSeconds(5));
         a.awaitUntil(() -> a.sys.latest(RobotPresence.key("bravo")).map(p -> p.state() == RobotPresence.State.STALE)
