@@ -23,6 +23,9 @@ public final class EmbeddedBroker implements AutoCloseable {
     private final String host;
     private final int port;
 
+    /** Commands a session may have queued in the broker (see {@link #start}). */
+    static final int SESSION_QUEUE = 65_536;
+
     private EmbeddedBroker(Server server, String host, int port) {
         this.server = server;
         this.host = host;
@@ -40,6 +43,11 @@ public final class EmbeddedBroker implements AutoCloseable {
         p.setProperty("netty.epoll", "false");
         p.setProperty("websocket_port", "disabled");
         p.setProperty("netty.mqtt.message_size", Integer.toString(MAX_MESSAGE_BYTES));
+        // Moquette queues each session's commands in a bounded queue (1024 by default) and drops a QoS 1
+        // publish it cannot queue ("Session command queue ... is full"); the client resends it only on
+        // a reconnect. A burst of shared posts (a robot reconnecting with what it buffered, the space
+        // benchmark's 20,000 landmarks) overflowed it and lost values until then.
+        p.setProperty("session_queue_size", Integer.toString(SESSION_QUEUE));
         Server server = new Server();
         try {
             server.startServer(new MemoryConfig(p));

@@ -32,4 +32,25 @@ class EmbeddedBrokerTest {
                     .map(p -> p.state() == RobotPresence.State.OFFLINE).orElse(false), "bravo is offline");
         }
     }
+
+    @Test
+    void aBurstOfSharedPostsBeyondMoquettesDefaultSessionQueueAllArrive() throws Exception {
+        // Moquette's default session queue (1024 commands) dropped QoS 1 publishes of such a burst
+        int burst = 20_000;
+        try (SpaceRobot host = SpaceRobot.start("alpha", "embedded", "space.embedded_listen", "127.0.0.1:0")) {
+            int port = host.space.embeddedBrokerPort().orElseThrow();
+            host.awaitConnected();
+            try (SpaceRobot guest = SpaceRobot.start("bravo", "mqtt://127.0.0.1:" + port, "space.protocol", "3.1.1")) {
+                guest.awaitConnected();
+                for (int i = 0; i < burst; i++) {
+                    host.post(MapLandmark.key("object-" + i), new MapLandmark("object-" + i, i, 0, 0.1, "cylinder", 0));
+                }
+                guest.awaitUntil(() -> guest.remote("alpha", MapLandmark.key("object-" + (burst - 1))).isPresent(),
+                        "the last landmark of the burst");
+                for (int i = 0; i < burst; i++) {
+                    assertThat(guest.remote("alpha", MapLandmark.key("object-" + i))).as("object-" + i).isPresent();
+                }
+            }
+        }
+    }
 }
