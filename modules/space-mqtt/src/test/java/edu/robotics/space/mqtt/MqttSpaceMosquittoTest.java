@@ -237,10 +237,15 @@ class MqttSpaceMosquittoTest {
         SpaceRobot b = robot("bravo");
         a.awaitConnected();
         b.awaitConnected();
-        b.post(Pose2D.ROBOT_POSE, new Pose2D(1, 2, 0));
-        a.awaitUntil(() -> a.sys.latest(RobotPresence.key("bravo")).map(RobotPresence::live).orElse(false),
-                "alpha hears bravo");
-        // bravo's presence (sent when it connected) and its pose are on different topics: wait for both
+        // "connected" is not "subscribed": a post bravo makes before alpha's subscription is in place
+        // reaches alpha only as retained state (a STALE presence, "known only from retained state"), so
+        // bravo posts again until alpha has heard it live
+        for (int attempt = 1; !a.sys.latest(RobotPresence.key("bravo")).map(RobotPresence::live).orElse(false); attempt++) {
+            assertThat(attempt).as("posts before alpha hears bravo live").isLessThanOrEqualTo(5);
+            long seq = b.space.lastSeq();
+            b.post(Pose2D.ROBOT_POSE, new Pose2D(1, 2, attempt * 0.01));
+            a.awaitUntil(() -> a.space.highestSeqFrom("bravo") > seq, "alpha has bravo's post " + (seq + 1));
+        }
         a.awaitUntil(() -> a.remote("bravo", Pose2D.ROBOT_POSE).isPresent(), "alpha has bravo's pose");
         // bravo's clock stands still, so it sends no heartbeat; alpha's moves on past the 3 s timeout
         a.sys.advance(Duration.ofSeconds(5));
