@@ -15,11 +15,9 @@ public class HangsInConfigure implements ISensor {
     public void configure(ModuleContext context) {
         context.logger().info("configure entered");
         while (true) {
-            try {
-                Thread.sleep(60_000);
-            } catch (InterruptedException ignored) {
-                // hostile: carries on
-            }
+            // an interrupt ends the park: hostile, it clears the flag (or the loop would spin) and parks again
+            java.util.concurrent.locks.LockSupport.park();
+            Thread.interrupted();
         }
     }
 

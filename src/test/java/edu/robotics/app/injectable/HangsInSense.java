@@ -26,11 +26,9 @@ public class HangsInSense implements ISensor {
     public void sense() {
         context.logger().info("sense entered");
         while (true) {
-            try {
-                Thread.sleep(60_000);
-            } catch (InterruptedException ignored) {
-                // hostile: carries on
-            }
+            // an interrupt ends the park: hostile, it clears the flag (or the loop would spin) and parks again
+            java.util.concurrent.locks.LockSupport.park();
+            Thread.interrupted();
         }
     }
 }

@@ -112,7 +112,7 @@ final class ModuleJars {
                 public class ConstructorHangs implements ISensor {
                     public ConstructorHangs() {
                         while (true) {
-                            try { Thread.sleep(60_000); } catch (InterruptedException ignored) { }
+                            java.util.concurrent.locks.LockSupport.park(); Thread.interrupted(); // an interrupt ends the park: hostile, it clears the flag and parks again
                         }
                     }
                     public void configure(ModuleContext c) { }
@@ -131,7 +131,7 @@ final class ModuleJars {
                     public void configure(ModuleContext c) {
                         c.logger().info("configure entered");
                         while (true) {
-                            try { Thread.sleep(60_000); } catch (InterruptedException ignored) { }
+                            java.util.concurrent.locks.LockSupport.park(); Thread.interrupted(); // an interrupt ends the park: hostile, it clears the flag and parks again
                         }
                     }
                     public SensorSchedule schedule() { return SensorSchedule.atRate(1); }
@@ -164,7 +164,7 @@ final class ModuleJars {
                     public void configure(ModuleContext c) { }
                     public void activate() {
                         worker = new Thread(() -> {
-                            try { Thread.sleep(600_000); } catch (InterruptedException e) { }
+                            while (!Thread.currentThread().isInterrupted()) { java.util.concurrent.locks.LockSupport.park(); }
                         }, "own-worker");
                         worker.setDaemon(true);
                         worker.start();
